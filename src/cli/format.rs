@@ -1,0 +1,116 @@
+//! Output formats: a table for people, JSON and CSV for scripts.
+
+use std::fmt::Write;
+use tumble::model::Inputs;
+use tumble::model::formulation::Sample;
+use tumble::sim::summary::Summary;
+
+pub fn json<T: serde::Serialize>(value: &T) -> String {
+    let mut s = serde_json::to_string_pretty(value).unwrap_or_default();
+    s.push('\n');
+    s
+}
+
+pub const CSV_HEADER: &str =
+    "t_s,alpha_deg,alpha_rate_deg_s,alpha_acc_rad_s2,speed_m_s,gamma_deg,x_m,altitude_m";
+
+pub fn time_series_csv(samples: &[Sample]) -> String {
+    let mut out = String::with_capacity(80 * (samples.len() + 1));
+    out.push_str(CSV_HEADER);
+    out.push('\n');
+    for s in samples {
+        let _ = writeln!(
+            out,
+            "{},{},{},{},{},{},{},{}",
+            s.t,
+            s.alpha.to_degrees(),
+            s.alpha_rate.to_degrees(),
+            s.alpha_acc,
+            s.speed,
+            s.gamma.to_degrees(),
+            s.x,
+            s.altitude
+        );
+    }
+    out
+}
+
+fn opt(v: Option<f64>, digits: usize) -> String {
+    v.map_or_else(|| "–".into(), |v| format!("{v:.digits$}"))
+}
+
+/// The summary as aligned `label  value` lines.
+pub fn summary_table(inputs: &Inputs, s: &Summary) -> String {
+    let m = &s.mode;
+    let mut rows: Vec<(&str, String)> = vec![
+        ("preset", inputs.name.clone()),
+        ("model", format!("{} (root {}, {})", name(&s.model), name(&s.root), name(&s.solver))),
+        ("fall mode", m.kind.label().to_string()),
+    ];
+    if let Some(t) = m.transition_time_s {
+        rows.push(("transition at", format!("{t:.1} s")));
+    }
+    if m.kind.ends_oscillating() {
+        rows.push(("period", format!("{} s", opt(m.period_s, 1))));
+        rows.push((
+            "centre ± amplitude",
+            format!("{} ± {} deg", opt(m.centre_deg, 1), opt(m.amplitude_deg, 1)),
+        ));
+    }
+    rows.push((
+        "α̇ range",
+        format!("{} … {} rad/s", opt(m.alpha_rate_min_rad_s, 3), opt(m.alpha_rate_max_rad_s, 3)),
+    ));
+    rows.push(("max |α̈|", format!("{:.4} rad/s²", s.alpha_acc_max_rad_s2)));
+    rows.push(("γ range", format!("{:.1} … {:.1} deg", s.gamma_min_deg, s.gamma_max_deg)));
+    let a = &s.analytic;
+    rows.push((
+        "small-angle regime",
+        format!(
+            "{} (ε̄ = {})",
+            name(&a.case),
+            a.epsilon_bar.map_or_else(|| "∞".into(), |e| format!("{e:.3e}"))
+        ),
+    ));
+    rows.push(match &s.impact {
+        Some(i) => (
+            "impact",
+            format!(
+                "t = {:.2} s, X = {:.0} m, {:.1} m/s at {:.1} deg",
+                i.time_s, i.x_m, i.speed_m_s, i.flight_path_deg
+            ),
+        ),
+        None => ("impact", "none within the run".into()),
+    });
+    let e = &s.end;
+    rows.push((
+        "end",
+        format!(
+            "t = {:.1} s, X = {:.0} m, Z = {:.0} m, α = {:.1} deg, V = {:.1} m/s",
+            e.time_s, e.x_m, e.altitude_m, e.alpha_deg, e.speed_m_s
+        ),
+    ));
+    let st = &s.stats;
+    rows.push((
+        "solver cost",
+        format!(
+            "{} steps ({} rejected), {} RHS evaluations",
+            st.steps_accepted, st.steps_rejected, st.rhs_evals
+        ),
+    ));
+    let width = rows.iter().map(|(l, _)| l.chars().count()).max().unwrap_or(0);
+    let mut out = String::new();
+    for (label, value) in rows {
+        let pad = width - label.chars().count();
+        let _ = writeln!(out, "{label}{}  {value}", " ".repeat(pad));
+    }
+    out
+}
+
+/// The name serde gives an enum value (the same words a preset uses).
+pub fn name<T: serde::Serialize>(value: &T) -> String {
+    match serde_json::to_value(value) {
+        Ok(serde_json::Value::String(s)) => s,
+        _ => String::new(),
+    }
+}

@@ -1,0 +1,88 @@
+//! The headless commands of DESIGN.md's command-line contract.
+
+mod atmosphere;
+mod format;
+mod presets;
+mod run;
+
+use clap::{Parser, Subcommand, ValueEnum};
+use tumble::preset::InputError;
+use tumble::sim::SimError;
+
+#[derive(Debug, Parser)]
+#[command(
+    name = "tumble",
+    version,
+    about = "How a rocket, a spent stage or debris falls once its engines stop",
+    long_about = "Predicts the trajectory, the fall mode (oscillation about an equilibrium attitude, or \
+                  tumbling end over end) and the impact point of a body falling without thrust. \
+                  With no command, opens the explorer on the ariane5-frm preset."
+)]
+pub struct Args {
+    #[command(subcommand)]
+    pub command: Option<Command>,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Run one preset and print its fall-mode summary or time series.
+    Run(run::RunArgs),
+    /// List the embedded presets.
+    Presets,
+    /// Print the air density at some altitudes.
+    Atmosphere(atmosphere::AtmosphereArgs),
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Format {
+    Table,
+    Json,
+    Csv,
+}
+
+/// Why a command failed, and so its exit code: 2 for bad input, 1 for a failed run.
+#[derive(Debug, thiserror::Error)]
+pub enum CliError {
+    #[error(transparent)]
+    Input(#[from] InputError),
+    #[error(transparent)]
+    Sim(#[from] SimError),
+    #[error("{0}")]
+    Usage(String),
+    #[error("cannot write {path}: {reason}")]
+    Write { path: String, reason: String },
+}
+
+impl CliError {
+    pub fn exit_code(&self) -> u8 {
+        match self {
+            CliError::Input(_) | CliError::Usage(_) | CliError::Sim(SimError::Input(_)) => 2,
+            CliError::Sim(SimError::Solve(_)) | CliError::Write { .. } => 1,
+        }
+    }
+}
+
+pub fn dispatch(args: Args) -> Result<(), CliError> {
+    match args.command {
+        None => run::run(run::RunArgs::default()),
+        Some(Command::Run(a)) => run::run(a),
+        Some(Command::Presets) => presets::list(),
+        Some(Command::Atmosphere(a)) => atmosphere::print(a),
+    }
+}
+
+/// Prints `text` to stdout, or writes it to `out` whole (never a half-written file).
+pub fn emit(text: &str, out: Option<&std::path::Path>) -> Result<(), CliError> {
+    match out {
+        None => {
+            use std::io::Write;
+            // A closed pipe (`| head`) is not an error worth reporting.
+            let _ = std::io::stdout().lock().write_all(text.as_bytes());
+            Ok(())
+        }
+        Some(path) => tumble::preset::write_atomically(path, text).map_err(|e| CliError::Write {
+            path: path.display().to_string(),
+            reason: e.to_string(),
+        }),
+    }
+}

@@ -1,0 +1,45 @@
+//! `tumble run`: one run, printed as a summary table, a JSON object or the CSV time series.
+
+use super::{CliError, Format, emit, format};
+use std::path::PathBuf;
+use std::sync::atomic::AtomicBool;
+use tumble::preset;
+
+#[derive(Debug, Clone, clap::Args)]
+pub struct RunArgs {
+    /// An embedded preset name or a path to a preset file.
+    #[arg(default_value = preset::DEFAULT_PRESET)]
+    pub preset: String,
+    /// Override a preset key, e.g. --set rocket.mass_kg=5000 (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
+    #[arg(long, value_enum, default_value = "table")]
+    pub format: Format,
+    /// Write to this file instead of stdout.
+    #[arg(long, value_name = "FILE")]
+    pub out: Option<PathBuf>,
+}
+
+impl Default for RunArgs {
+    fn default() -> Self {
+        Self { preset: preset::DEFAULT_PRESET.into(), set: Vec::new(), format: Format::Table, out: None }
+    }
+}
+
+/// Loads a preset and applies `--set` overrides: shared by every command that runs one.
+pub fn load_inputs(name: &str, set: &[String]) -> Result<tumble::model::Inputs, CliError> {
+    let mut inputs = preset::load(name)?;
+    preset::apply_overrides(&mut inputs, set)?;
+    Ok(inputs)
+}
+
+pub fn run(args: RunArgs) -> Result<(), CliError> {
+    let inputs = load_inputs(&args.preset, &args.set)?;
+    let result = tumble::sim::run(&inputs, &AtomicBool::new(false))?;
+    let text = match args.format {
+        Format::Table => format::summary_table(&inputs, &result.summary),
+        Format::Json => format::json(&result.summary),
+        Format::Csv => format::time_series_csv(&result.samples),
+    };
+    emit(&text, args.out.as_deref())
+}

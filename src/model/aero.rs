@@ -1,0 +1,83 @@
+//! Aerodynamic coefficients as functions of the angle of attack (MODEL.md §2).
+
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum AeroKind {
+    /// Valid over the whole circle of angles of attack; π-periodic.
+    #[default]
+    FullCircle,
+    /// Linear lift and moment, friction drag only: for validation against MODEL.md §6.
+    SmallAngle,
+}
+
+/// Lift, moment and drag coefficients at one angle of attack.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Coefficients {
+    pub lift: f64,
+    pub moment: f64,
+    pub drag: f64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Aero {
+    pub kind: AeroKind,
+    /// C_Lα, 1/rad.
+    pub lift_slope: f64,
+    /// C_Mα = a·C_Lα/l, 1/rad.
+    pub moment_slope: f64,
+    /// C_D0.
+    pub friction_drag: f64,
+    /// K of the parabolic polar.
+    pub induced_drag_factor: f64,
+}
+
+impl Aero {
+    #[inline]
+    pub fn at(&self, alpha: f64) -> Coefficients {
+        match self.kind {
+            AeroKind::FullCircle => {
+                let (s, c) = alpha.sin_cos();
+                let half_sin_2a = s * c;
+                let lift = self.lift_slope * half_sin_2a;
+                let abs_s = s.abs();
+                // Friction, induced (parabolic polar) and Rayleigh's flat-plate wake drag.
+                let drag = self.friction_drag
+                    + self.induced_drag_factor * lift * lift
+                    + 2.0 * PI * abs_s / (4.0 + PI * abs_s);
+                Coefficients {
+                    lift,
+                    moment: self.moment_slope * half_sin_2a,
+                    drag,
+                }
+            }
+            AeroKind::SmallAngle => Coefficients {
+                lift: self.lift_slope * alpha,
+                moment: self.moment_slope * alpha,
+                drag: self.friction_drag,
+            },
+        }
+    }
+
+    /// C_M / C_Mα: its zeros are those of C_M whatever C_Mα is.
+    #[inline]
+    pub fn moment_shape(&self, alpha: f64) -> f64 {
+        match self.kind {
+            AeroKind::FullCircle => {
+                let (s, c) = alpha.sin_cos();
+                s * c
+            }
+            AeroKind::SmallAngle => alpha,
+        }
+    }
+
+    /// dC_M/dα, whose sign gives the sign C_M takes just after one of its zeros.
+    pub fn moment_derivative(&self, alpha: f64) -> f64 {
+        match self.kind {
+            AeroKind::FullCircle => self.moment_slope * (2.0 * alpha).cos(),
+            AeroKind::SmallAngle => self.moment_slope,
+        }
+    }
+}

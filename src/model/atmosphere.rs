@@ -1,0 +1,156 @@
+//! Air density: the U.S. Standard Atmosphere 1976 and a constant density (MODEL.md §3).
+
+use serde::{Deserialize, Serialize};
+
+/// Sea-level gravity of the 1976 standard, also used for the free-fall frame (MODEL.md §1).
+pub const G0: f64 = 9.80665;
+/// Highest altitude a preset may start at, and the top of the 1976 table.
+pub const MAX_ALTITUDE_M: f64 = 1_000_000.0;
+
+/// Universal gas constant as the 1976 standard defines it, J/(mol·K).
+const R_STAR: f64 = 8.31432;
+/// Mean molar mass of sea-level air, kg/mol.
+const M0: f64 = 0.0289644;
+/// Effective Earth radius for geopotential altitude, m.
+const R0: f64 = 6_356_766.0;
+const T0: f64 = 288.15;
+const P0: f64 = 101_325.0;
+/// Geometric altitude of the top of the seventh layer (84.852 km geopotential).
+const LAYERS_TOP_M: f64 = 86_000.0;
+
+/// Base geopotential altitude (m) and lapse rate (K/m) of the seven layers below 86 km.
+const LAYERS: [(f64, f64); 7] = [
+    (0.0, -0.0065),
+    (11_000.0, 0.0),
+    (20_000.0, 0.0010),
+    (32_000.0, 0.0028),
+    (47_000.0, 0.0),
+    (51_000.0, -0.0028),
+    (71_000.0, -0.0020),
+];
+
+/// Density from 86 km to 1000 km, geometric altitude (km) and kg/m³, from the 1976 standard's
+/// Table I; interpolated linearly in ln ρ.
+const UPPER_TABLE: [(f64, f64); 24] = [
+    (86.0, 6.958e-6),
+    (90.0, 3.416e-6),
+    (95.0, 1.393e-6),
+    (100.0, 5.604e-7),
+    (110.0, 9.708e-8),
+    (120.0, 2.222e-8),
+    (130.0, 8.152e-9),
+    (140.0, 3.831e-9),
+    (150.0, 2.076e-9),
+    (160.0, 1.233e-9),
+    (170.0, 7.815e-10),
+    (180.0, 5.194e-10),
+    (190.0, 3.581e-10),
+    (200.0, 2.541e-10),
+    (250.0, 6.073e-11),
+    (300.0, 1.916e-11),
+    (400.0, 2.803e-12),
+    (450.0, 1.184e-12),
+    (500.0, 5.215e-13),
+    (600.0, 1.137e-13),
+    (700.0, 3.070e-14),
+    (800.0, 1.136e-14),
+    (900.0, 5.759e-15),
+    (1000.0, 3.561e-15),
+];
+
+/// Temperature and pressure at the base of each layer, computed once from the lapse rates.
+#[derive(Debug, Clone, Copy)]
+struct LayerBase {
+    h: f64,
+    lapse: f64,
+    t: f64,
+    p: f64,
+}
+
+fn bases() -> &'static [LayerBase; 7] {
+    static BASES: std::sync::OnceLock<[LayerBase; 7]> = std::sync::OnceLock::new();
+    BASES.get_or_init(|| {
+        let mut b = LAYERS.map(|(h, lapse)| LayerBase { h, lapse, t: T0, p: P0 });
+        for i in 1..7 {
+            let prev = b[i - 1];
+            b[i].t = prev.t + prev.lapse * (b[i].h - prev.h);
+            b[i].p = pressure_in_layer(&prev, b[i].h);
+        }
+        b
+    })
+}
+
+fn pressure_in_layer(base: &LayerBase, h: f64) -> f64 {
+    let dh = h - base.h;
+    if base.lapse == 0.0 {
+        base.p * (-G0 * M0 * dh / (R_STAR * base.t)).exp()
+    } else {
+        let t = base.t + base.lapse * dh;
+        base.p * (base.t / t).powf(G0 * M0 / (R_STAR * base.lapse))
+    }
+}
+
+/// Temperature (K) and pressure (Pa) of the seven-layer model at geometric altitude `z` (m),
+/// for 0 ≤ z ≤ 86 km.
+fn layered(z: f64) -> (f64, f64) {
+    let h = R0 * z / (R0 + z);
+    let b = bases();
+    let i = b.iter().rposition(|l| h >= l.h).unwrap_or(0);
+    let base = &b[i];
+    (base.t + base.lapse * (h - base.h), pressure_in_layer(base, h))
+}
+
+fn upper_density(z_km: f64) -> f64 {
+    let i = UPPER_TABLE
+        .windows(2)
+        .position(|w| z_km <= w[1].0)
+        .unwrap_or(UPPER_TABLE.len() - 2);
+    let (z1, r1) = UPPER_TABLE[i];
+    let (z2, r2) = UPPER_TABLE[i + 1];
+    // Past 1000 km the last segment's scale height continues, so the density stays positive.
+    let f = (z_km - z1) / (z2 - z1);
+    (r1.ln() + f * (r2.ln() - r1.ln())).exp()
+}
+
+/// Density of the 1976 standard at geometric altitude `z` (m). Below 0 m it is the sea-level
+/// density (MODEL.md §3: runs may continue past ground contact).
+pub fn ussa76_density(z: f64) -> f64 {
+    let z = z.max(0.0);
+    if z <= LAYERS_TOP_M {
+        let (t, p) = layered(z);
+        p * M0 / (R_STAR * t)
+    } else {
+        upper_density(z / 1000.0)
+    }
+}
+
+/// Temperature (K) and pressure (Pa) where the 1976 standard's seven layers define them
+/// (0 to 86 km); `None` above.
+pub fn ussa76_temperature_pressure(z: f64) -> Option<(f64, f64)> {
+    (z <= LAYERS_TOP_M).then(|| layered(z.max(0.0)))
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum AtmosphereKind {
+    #[default]
+    Ussa76,
+    Constant,
+}
+
+/// An atmosphere ready to evaluate: what the equations of motion call.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Atmosphere {
+    Ussa76,
+    Constant { density: f64 },
+}
+
+impl Atmosphere {
+    #[inline]
+    pub fn density(&self, z: f64) -> f64 {
+        match *self {
+            Atmosphere::Ussa76 => ussa76_density(z),
+            Atmosphere::Constant { density } => density,
+        }
+    }
+}

@@ -1,0 +1,80 @@
+//! The free-fall frame with V as state and drag that always decelerates (MODEL.md §4.2):
+//! state (α, α̇, V, γ, x, z).
+
+use super::body::Body;
+use super::formulation::{
+    Formulation, Sample, State6, frame_event, frame_sample, standard_events,
+};
+use crate::solver::{EventSpec, OdeSystem};
+
+#[derive(Debug, Clone)]
+pub struct Direct {
+    body: Body,
+    events: [EventSpec; 3],
+    y0: State6,
+    /// S l / (2I): α̈ = this · ρ V² C_M.
+    moment_per_inertia: f64,
+    /// S / (2m).
+    force_per_mass: f64,
+}
+
+impl Direct {
+    pub fn new(body: Body, stop_at_ground: bool, initial: [f64; 4]) -> Self {
+        let [alpha, alpha_rate, speed, gamma] = initial;
+        Self {
+            events: standard_events(stop_at_ground),
+            y0: State6::from([alpha, alpha_rate, speed, gamma, 0.0, 0.0]),
+            moment_per_inertia: body.area * body.length / (2.0 * body.inertia),
+            force_per_mass: body.area / (2.0 * body.mass),
+            body,
+        }
+    }
+
+    #[inline]
+    fn alpha_acc(&self, rho: f64, speed: f64, moment: f64) -> f64 {
+        self.moment_per_inertia * rho * speed * speed * moment
+    }
+}
+
+impl OdeSystem<6> for Direct {
+    #[inline]
+    fn rhs(&self, t: f64, y: &State6) -> State6 {
+        let (alpha, alpha_rate, speed, gamma) = (y[0], y[1], y[2], y[3]);
+        let rho = self.body.density(t, y[5]);
+        let c = self.body.aero.at(alpha);
+        let k = self.force_per_mass * rho * speed;
+        let (sg, cg) = gamma.sin_cos();
+        State6::from([
+            alpha_rate,
+            self.alpha_acc(rho, speed, c.moment),
+            -k * speed * c.drag.abs(),
+            k * c.lift,
+            speed * cg,
+            speed * sg,
+        ])
+    }
+
+    fn events(&self) -> &[EventSpec] {
+        &self.events
+    }
+
+    fn event(&self, index: usize, t: f64, y: &State6) -> f64 {
+        frame_event(&self.body, index, t, y)
+    }
+}
+
+impl Formulation for Direct {
+    fn initial_state(&self) -> State6 {
+        self.y0
+    }
+
+    fn sample(&self, t: f64, y: &State6) -> Sample {
+        let rho = self.body.density(t, y[5]);
+        let acc = self.alpha_acc(rho, y[2], self.body.aero.at(y[0]).moment);
+        frame_sample(&self.body, t, y, y[2], acc)
+    }
+
+    fn body(&self) -> &Body {
+        &self.body
+    }
+}

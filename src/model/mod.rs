@@ -1,0 +1,11 @@
+//! The physics of MODEL.md §1–4: inputs, coefficients, atmosphere and the formulations.
+
+pub mod aero;
+pub mod atmosphere;
+pub mod body;
+pub mod direct;
+pub mod formulation;
+pub mod inputs;
+pub mod reduced;
+
+pub use inputs::{Inputs, ModelKind, Root, SolverKind};

@@ -1,0 +1,136 @@
+//! The source's formulation in its regular q-form (MODEL.md §4.1): state (α, α̇, q, γ, x, z).
+
+use super::body::Body;
+use super::formulation::{
+    EVENT_MOMENT_ZERO, Formulation, Sample, State6, frame_event, frame_sample,
+    standard_events,
+};
+use super::inputs::Root;
+use crate::solver::{EventSpec, OdeSystem, sign};
+
+/// Divergence thresholds of MODEL.md §4.1: q a millionfold, so V a thousandfold.
+const Q_GROWTH_LIMIT: f64 = 1e6;
+const SPEED_GROWTH_LIMIT: f64 = 1e3;
+
+#[derive(Debug, Clone)]
+pub struct Reduced {
+    body: Body,
+    root: f64,
+    /// sign(C_M) on the current stretch between two of its zeros.
+    moment_sign: f64,
+    events: [EventSpec; 3],
+    y0: State6,
+    q0: f64,
+    v0: f64,
+    /// S I / (m² l): ε per unit density.
+    eps_per_rho: f64,
+    /// 2I / (S l): V² = this · q / ρ.
+    speed2_per_q_over_rho: f64,
+    /// S / (2m).
+    force_per_mass: f64,
+}
+
+impl Reduced {
+    pub fn new(body: Body, root: Root, stop_at_ground: bool, initial: [f64; 4]) -> Self {
+        let [alpha, alpha_rate, speed, gamma] = initial;
+        let q0 = body.q(body.density(0.0, 0.0), speed);
+        let aero = body.aero;
+        let shape = aero.moment_shape(alpha);
+        let moment_sign = if shape != 0.0 {
+            sign(aero.moment_slope * shape)
+        } else {
+            sign(aero.moment_derivative(alpha) * alpha_rate)
+        };
+        Self {
+            root: root.sign(),
+            moment_sign,
+            events: standard_events(stop_at_ground),
+            y0: State6::from([alpha, alpha_rate, q0, gamma, 0.0, 0.0]),
+            q0,
+            v0: speed,
+            eps_per_rho: body.area * body.inertia / (body.mass * body.mass * body.length),
+            speed2_per_q_over_rho: 2.0 * body.inertia / (body.area * body.length),
+            force_per_mass: body.area / (2.0 * body.mass),
+            body,
+        }
+    }
+
+    #[inline]
+    fn speed(&self, q: f64, rho: f64) -> f64 {
+        (self.speed2_per_q_over_rho * q.max(0.0) / rho).sqrt()
+    }
+}
+
+impl OdeSystem<6> for Reduced {
+    #[inline]
+    fn rhs(&self, t: f64, y: &State6) -> State6 {
+        let (alpha, alpha_rate, q, gamma) = (y[0], y[1], y[2], y[3]);
+        let rho = self.body.density(t, y[5]);
+        let c = self.body.aero.at(alpha);
+        let speed = self.speed(q, rho);
+        // q̇ = s·sign(C_M)·√(2ε)|C_D| q^{3/2}; q·√|q| keeps q = 0 a fixed point if a step
+        // overshoots it.
+        let q_rate = self.root
+            * self.moment_sign
+            * (2.0 * self.eps_per_rho * rho).sqrt()
+            * c.drag.abs()
+            * q
+            * q.abs().sqrt();
+        let (sg, cg) = gamma.sin_cos();
+        State6::from([
+            alpha_rate,
+            q * c.moment,
+            q_rate,
+            self.force_per_mass * rho * speed * c.lift,
+            speed * cg,
+            speed * sg,
+        ])
+    }
+
+    fn events(&self) -> &[EventSpec] {
+        &self.events
+    }
+
+    fn event(&self, index: usize, t: f64, y: &State6) -> f64 {
+        frame_event(&self.body, index, t, y)
+    }
+
+    fn switch(&mut self, index: usize, _t: f64, _y: &State6, sign_after: f64) {
+        if index == EVENT_MOMENT_ZERO {
+            self.moment_sign = sign(self.body.aero.moment_slope) * sign_after;
+        }
+    }
+
+    fn check(&self, t: f64, y: &State6) -> Result<(), String> {
+        if y[2] > Q_GROWTH_LIMIT * self.q0 {
+            return Err(format!(
+                "q grew past {Q_GROWTH_LIMIT:e} times q(0) (the speed a thousandfold); \
+                 this root has no bounded solution here"
+            ));
+        }
+        let speed = self.speed(y[2], self.body.density(t, y[5]));
+        if speed > SPEED_GROWTH_LIMIT * self.v0 {
+            return Err(format!(
+                "the speed grew past {SPEED_GROWTH_LIMIT:e} times V0 (the reduced form ties V to q \
+                 and so to the density; try run.model = direct)"
+            ));
+        }
+        Ok(())
+    }
+}
+
+impl Formulation for Reduced {
+    fn initial_state(&self) -> State6 {
+        self.y0
+    }
+
+    fn sample(&self, t: f64, y: &State6) -> Sample {
+        let rho = self.body.density(t, y[5]);
+        let speed = self.speed(y[2], rho);
+        frame_sample(&self.body, t, y, speed, y[2] * self.body.aero.at(y[0]).moment)
+    }
+
+    fn body(&self) -> &Body {
+        &self.body
+    }
+}

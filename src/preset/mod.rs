@@ -1,0 +1,86 @@
+//! Presets: TOML ⇄ [`Inputs`], the shipped presets, `--set` overrides and validation.
+
+mod error;
+pub mod fields;
+
+pub use error::InputError;
+pub use fields::{FIELDS, Field, validate};
+
+use crate::model::Inputs;
+use std::io::Write;
+use std::path::Path;
+
+/// The shipped presets, compiled in so they work from any folder.
+pub const EMBEDDED: &[(&str, &str)] = &[
+    ("ariane5-frm", include_str!("../../presets/ariane5-frm.toml")),
+    ("ariane5-om", include_str!("../../presets/ariane5-om.toml")),
+];
+
+pub const DEFAULT_PRESET: &str = "ariane5-frm";
+
+/// Parses and validates a preset; `source_name` names it in error messages.
+pub fn parse(text: &str, source_name: &str) -> Result<Inputs, InputError> {
+    let inputs: Inputs = toml::from_str(text).map_err(|e| InputError::Toml {
+        source_name: source_name.to_string(),
+        line: e.span().map_or(1, |s| line_of(text, s.start)),
+        message: e.message().to_string(),
+    })?;
+    validate(&inputs)?;
+    Ok(inputs)
+}
+
+fn line_of(text: &str, offset: usize) -> usize {
+    text.as_bytes()[..offset.min(text.len())].iter().filter(|&&b| b == b'\n').count() + 1
+}
+
+/// An embedded preset by name, or a preset file by path.
+pub fn load(name_or_path: &str) -> Result<Inputs, InputError> {
+    if let Some((_, text)) = EMBEDDED.iter().find(|(name, _)| *name == name_or_path) {
+        return parse(text, name_or_path);
+    }
+    let path = Path::new(name_or_path);
+    if path.exists() || name_or_path.ends_with(".toml") || name_or_path.contains('/') {
+        let text = std::fs::read_to_string(path).map_err(|e| InputError::Unreadable {
+            path: name_or_path.to_string(),
+            reason: e.to_string(),
+        })?;
+        return parse(&text, name_or_path);
+    }
+    Err(InputError::UnknownPreset {
+        name: name_or_path.to_string(),
+        available: EMBEDDED.iter().map(|(n, _)| *n).collect::<Vec<_>>().join(", "),
+    })
+}
+
+/// Applies `KEY=VALUE` overrides in order, each validated like the file.
+pub fn apply_overrides(inputs: &mut Inputs, assignments: &[String]) -> Result<(), InputError> {
+    for arg in assignments {
+        let (key, value) = arg
+            .split_once('=')
+            .ok_or_else(|| InputError::BadAssignment { arg: arg.clone() })?;
+        fields::set(inputs, key.trim(), value)?;
+    }
+    validate(inputs)
+}
+
+pub fn to_toml(inputs: &Inputs) -> String {
+    toml::to_string(inputs).unwrap_or_default()
+}
+
+/// Writes `contents` to `path` through a temporary file in the same folder and a rename, so
+/// an existing file is replaced whole or not at all.
+pub fn write_atomically(path: &Path, contents: &str) -> std::io::Result<()> {
+    let dir = path.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("output");
+    let tmp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
+    let result = (|| {
+        let mut file = std::fs::File::create(&tmp)?;
+        file.write_all(contents.as_bytes())?;
+        file.sync_all()?;
+        std::fs::rename(&tmp, path)
+    })();
+    if result.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    result
+}

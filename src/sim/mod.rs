@@ -1,0 +1,113 @@
+//! One run: inputs → time series + summary. The TUI and every command call [`run`].
+
+pub mod analytic;
+pub mod mode;
+mod record;
+pub mod summary;
+
+use crate::model::body::Body;
+use crate::model::direct::Direct;
+use crate::model::formulation::{Formulation, Sample};
+use crate::model::reduced::Reduced;
+use crate::model::{Inputs, ModelKind, SolverKind};
+use crate::preset::{InputError, validate};
+use crate::solver::{Dopri5, Options, Rosenbrock23, SolveError, integrate};
+use analytic::Analytic;
+pub use record::PointKind;
+use record::Recorder;
+use std::sync::atomic::AtomicBool;
+use summary::Summary;
+
+/// Accepted plus rejected steps after which a run gives up: far above what any valid preset
+/// needs at the tightest tolerance (a 200-s Ariane run takes a few hundred).
+pub const STEP_BUDGET: u64 = 2_000_000;
+
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SimError {
+    #[error(transparent)]
+    Input(#[from] InputError),
+    #[error("the run {0}")]
+    Solve(#[from] SolveError),
+}
+
+/// The result of one run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Run {
+    /// The output grid plus every event, in time order.
+    pub samples: Vec<Sample>,
+    pub kinds: Vec<PointKind>,
+    pub summary: Summary,
+}
+
+impl Run {
+    pub fn impact(&self) -> Option<&Sample> {
+        self.kinds
+            .iter()
+            .position(|&k| k == PointKind::Impact)
+            .map(|i| &self.samples[i])
+    }
+}
+
+/// Validates `inputs` and runs them; `cancel` is checked at every step.
+pub fn run(inputs: &Inputs, cancel: &AtomicBool) -> Result<Run, SimError> {
+    validate(inputs)?;
+    let body = Body::new(inputs);
+    let i = &inputs.initial;
+    let initial = [
+        i.alpha_deg.to_radians(),
+        i.alpha_rate_deg_s.to_radians(),
+        i.speed_m_s,
+        i.flight_path_deg.to_radians(),
+    ];
+    let stop = inputs.run.stop_at_ground;
+    match inputs.run.model {
+        ModelKind::Reduced => solve(Reduced::new(body, inputs.run.root, stop, initial), inputs, cancel),
+        ModelKind::Direct => solve(Direct::new(body, stop, initial), inputs, cancel),
+    }
+}
+
+fn solve<F: Formulation>(mut sys: F, inputs: &Inputs, cancel: &AtomicBool) -> Result<Run, SimError> {
+    let r = &inputs.run;
+    let opts = Options { max_steps: STEP_BUDGET, ..Options::adaptive(r.rtol, r.atol) };
+    let mut recorder = Recorder::new(r.output_step_s, r.duration_s);
+    let y0 = sys.initial_state();
+    let initial = sys.sample(0.0, &y0);
+    // A body that starts on the ground moving down has landed at t = 0.
+    let lands_at_start = initial.altitude <= 0.0 && initial.world_vz <= 0.0;
+    let duration = if lands_at_start && r.stop_at_ground { 0.0 } else { r.duration_s };
+    let outcome = match r.solver {
+        SolverKind::Dopri5 => {
+            integrate(&mut sys, &mut Dopri5::new(), 0.0, y0, duration, &opts, cancel, &mut recorder)
+        }
+        SolverKind::Rosenbrock23 => integrate(
+            &mut sys,
+            &mut Rosenbrock23::new(),
+            0.0,
+            y0,
+            duration,
+            &opts,
+            cancel,
+            &mut recorder,
+        ),
+    }?;
+    let points = recorder.finish(outcome.t, outcome.y);
+    let samples: Vec<Sample> = points.iter().map(|(t, y, _)| sys.sample(*t, y)).collect();
+    let mut kinds: Vec<PointKind> = points.iter().map(|p| p.2).collect();
+    if lands_at_start {
+        kinds[0] = PointKind::Impact;
+    }
+    let turning: Vec<usize> = (0..kinds.len()).filter(|&i| kinds[i] == PointKind::TurningPoint).collect();
+    let fall_mode = mode::analyse(&samples, &turning);
+    let body = sys.body();
+    let analytic = Analytic::new(body, body.density(0.0, 0.0));
+    let impact = kinds.iter().position(|&k| k == PointKind::Impact).map(|i| &samples[i]);
+    let summary = Summary::new(
+        (r.model, r.root, r.solver),
+        fall_mode,
+        analytic,
+        &samples,
+        impact,
+        outcome.stats,
+    );
+    Ok(Run { samples, kinds, summary })
+}

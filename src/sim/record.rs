@@ -1,0 +1,60 @@
+//! Collects the solution on the uniform output grid plus every event (MODEL.md §5).
+
+use crate::model::formulation::{EVENT_GROUND, EVENT_MOMENT_ZERO, State6};
+use crate::solver::{DenseOutput, Observer};
+
+/// Why a point is in the time series.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PointKind {
+    Grid,
+    MomentZero,
+    Impact,
+    TurningPoint,
+    End,
+}
+
+pub struct Recorder {
+    step: f64,
+    next: u64,
+    last: u64,
+    pub points: Vec<(f64, State6, PointKind)>,
+}
+
+impl Recorder {
+    pub fn new(step: f64, duration: f64) -> Self {
+        // The small allowance keeps t = duration on the grid despite rounding in duration/step.
+        let last = (duration / step * (1.0 + 1e-12)).floor() as u64;
+        Self { step, next: 0, last, points: Vec::with_capacity(last as usize + 64) }
+    }
+
+    /// Adds the final state if the grid did not end exactly there, and sorts by time.
+    pub fn finish(mut self, t: f64, y: State6) -> Vec<(f64, State6, PointKind)> {
+        if self.points.last().is_none_or(|p| p.0 < t) {
+            self.points.push((t, y, PointKind::End));
+        }
+        self.points.sort_by(|a, b| a.0.total_cmp(&b.0));
+        self.points
+    }
+}
+
+impl Observer<6> for Recorder {
+    fn step<D: DenseOutput<6>>(&mut self, dense: &D, t_end: f64) {
+        while self.next <= self.last {
+            let t = self.next as f64 * self.step;
+            if t > t_end {
+                break;
+            }
+            self.points.push((t, dense.eval(t), PointKind::Grid));
+            self.next += 1;
+        }
+    }
+
+    fn event(&mut self, index: usize, t: f64, y: &State6) {
+        let kind = match index {
+            EVENT_MOMENT_ZERO => PointKind::MomentZero,
+            EVENT_GROUND => PointKind::Impact,
+            _ => PointKind::TurningPoint,
+        };
+        self.points.push((t, *y, kind));
+    }
+}

@@ -1,0 +1,145 @@
+//! Dormand–Prince 5(4) with its fourth-order continuous extension.
+//! Coefficients from Hairer, Nørsett & Wanner, *Solving ODEs I*, Table II.5.2, and the dense
+//! output of their code DOPRI5 (`CONTD5`).
+
+use super::{Attempt, DenseOutput, Method, OdeSystem, State, Tolerance};
+
+const C2: f64 = 1.0 / 5.0;
+const C3: f64 = 3.0 / 10.0;
+const C4: f64 = 4.0 / 5.0;
+const C5: f64 = 8.0 / 9.0;
+const A21: f64 = 1.0 / 5.0;
+const A31: f64 = 3.0 / 40.0;
+const A32: f64 = 9.0 / 40.0;
+const A41: f64 = 44.0 / 45.0;
+const A42: f64 = -56.0 / 15.0;
+const A43: f64 = 32.0 / 9.0;
+const A51: f64 = 19372.0 / 6561.0;
+const A52: f64 = -25360.0 / 2187.0;
+const A53: f64 = 64448.0 / 6561.0;
+const A54: f64 = -212.0 / 729.0;
+const A61: f64 = 9017.0 / 3168.0;
+const A62: f64 = -355.0 / 33.0;
+const A63: f64 = 46732.0 / 5247.0;
+const A64: f64 = 49.0 / 176.0;
+const A65: f64 = -5103.0 / 18656.0;
+const A71: f64 = 35.0 / 384.0;
+const A73: f64 = 500.0 / 1113.0;
+const A74: f64 = 125.0 / 192.0;
+const A75: f64 = -2187.0 / 6784.0;
+const A76: f64 = 11.0 / 84.0;
+const E1: f64 = 71.0 / 57600.0;
+const E3: f64 = -71.0 / 16695.0;
+const E4: f64 = 71.0 / 1920.0;
+const E5: f64 = -17253.0 / 339200.0;
+const E6: f64 = 22.0 / 525.0;
+const E7: f64 = -1.0 / 40.0;
+const D1: f64 = -12715105075.0 / 11282082432.0;
+const D3: f64 = 87487479700.0 / 32700410799.0;
+const D4: f64 = -10690763975.0 / 1880347072.0;
+const D5: f64 = 701980252875.0 / 199316789632.0;
+const D6: f64 = -1453857185.0 / 822651844.0;
+const D7: f64 = 69997945.0 / 29380423.0;
+
+#[derive(Debug, Clone)]
+pub struct Dopri5<const N: usize> {
+    /// f(t, y) at the current point (first same as last).
+    f0: State<N>,
+    /// f at the end of the last attempt, which becomes `f0` when it is accepted.
+    f1: State<N>,
+}
+
+impl<const N: usize> Default for Dopri5<N> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl<const N: usize> Dopri5<N> {
+    pub fn new() -> Self {
+        Self { f0: State::zeros(), f1: State::zeros() }
+    }
+}
+
+/// The quartic interpolant of one step.
+#[derive(Debug, Clone, Copy)]
+pub struct Dopri5Dense<const N: usize> {
+    t0: f64,
+    h: f64,
+    r: [State<N>; 5],
+}
+
+impl<const N: usize> DenseOutput<N> for Dopri5Dense<N> {
+    fn t0(&self) -> f64 {
+        self.t0
+    }
+
+    fn t1(&self) -> f64 {
+        self.t0 + self.h
+    }
+
+    #[inline]
+    fn eval(&self, t: f64) -> State<N> {
+        let s = (t - self.t0) / self.h;
+        let s1 = 1.0 - s;
+        let [r1, r2, r3, r4, r5] = &self.r;
+        r1 + (r2 + (r3 + (r4 + r5 * s1) * s) * s1) * s
+    }
+}
+
+impl<const N: usize> Method<N> for Dopri5<N> {
+    type Dense = Dopri5Dense<N>;
+    const ORDER: u32 = 5;
+    const ERROR_EXPONENT: u32 = 5;
+
+    fn reset<S: OdeSystem<N>>(&mut self, sys: &S, t: f64, y: &State<N>, evals: &mut u64) {
+        self.f0 = sys.rhs(t, y);
+        *evals += 1;
+    }
+
+    fn derivative(&self) -> &State<N> {
+        &self.f0
+    }
+
+    fn attempt<S: OdeSystem<N>>(
+        &mut self,
+        sys: &S,
+        t: f64,
+        y: &State<N>,
+        h: f64,
+        tol: &Tolerance,
+        evals: &mut u64,
+    ) -> Attempt<N, Dopri5Dense<N>> {
+        let k1 = self.f0;
+        let k2 = sys.rhs(t + C2 * h, &(y + k1 * (h * A21)));
+        let k3 = sys.rhs(t + C3 * h, &(y + (k1 * A31 + k2 * A32) * h));
+        let k4 = sys.rhs(t + C4 * h, &(y + (k1 * A41 + k2 * A42 + k3 * A43) * h));
+        let k5 = sys.rhs(
+            t + C5 * h,
+            &(y + (k1 * A51 + k2 * A52 + k3 * A53 + k4 * A54) * h),
+        );
+        let k6 = sys.rhs(
+            t + h,
+            &(y + (k1 * A61 + k2 * A62 + k3 * A63 + k4 * A64 + k5 * A65) * h),
+        );
+        let y1 = y + (k1 * A71 + k3 * A73 + k4 * A74 + k5 * A75 + k6 * A76) * h;
+        let k7 = sys.rhs(t + h, &y1);
+        *evals += 6;
+        self.f1 = k7;
+
+        let err = (k1 * E1 + k3 * E3 + k4 * E4 + k5 * E5 + k6 * E6 + k7 * E7) * h;
+        let dy = y1 - y;
+        let r3 = k1 * h - dy;
+        let r4 = dy - k7 * h - r3;
+        let r5 = (k1 * D1 + k3 * D3 + k4 * D4 + k5 * D5 + k6 * D6 + k7 * D7) * h;
+        Attempt {
+            y1,
+            error: tol.norm(&err, y, &y1),
+            dense: Dopri5Dense { t0: t, h, r: [*y, dy, r3, r4, r5] },
+        }
+    }
+
+    fn accept(&mut self) {
+        self.f0 = self.f1;
+    }
+}

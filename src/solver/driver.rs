@@ -1,0 +1,255 @@
+//! The integration loop shared by every method: step-size control, events, cancellation,
+//! the step budget and divergence checks.
+
+use super::roots::bracket_root;
+use super::{
+    DenseOutput, Direction, EventAction, Method, OdeSystem, SolveError, State, Stats, Tolerance,
+};
+use std::sync::atomic::{AtomicBool, Ordering};
+
+/// How step sizes are chosen.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Control {
+    /// Error-controlled steps to the tolerances.
+    Adaptive(Tolerance),
+    /// Every step of this size (the last one shortened to land on the end): for order tests.
+    Fixed(f64),
+}
+
+#[derive(Debug, Clone, Copy)]
+pub struct Options {
+    pub control: Control,
+    /// Accepted plus rejected steps after which the run gives up.
+    pub max_steps: u64,
+    /// Largest step, s.
+    pub max_step: f64,
+    /// Events are located to this width in t, s.
+    pub event_tolerance: f64,
+}
+
+impl Options {
+    pub fn adaptive(rtol: f64, atol: f64) -> Self {
+        Self {
+            control: Control::Adaptive(Tolerance { rtol, atol }),
+            max_steps: 1_000_000,
+            max_step: f64::INFINITY,
+            event_tolerance: 1e-10,
+        }
+    }
+
+    pub fn fixed(h: f64) -> Self {
+        Self { control: Control::Fixed(h), ..Self::adaptive(1.0, 1.0) }
+    }
+}
+
+/// Receives the solution as it is computed.
+pub trait Observer<const N: usize> {
+    /// The solution on `[dense.t0(), t_end]`, where `t_end ≤ dense.t1()` when an event cut
+    /// the step short.
+    fn step<D: DenseOutput<N>>(&mut self, dense: &D, t_end: f64);
+    fn event(&mut self, index: usize, t: f64, y: &State<N>);
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Outcome<const N: usize> {
+    pub t: f64,
+    pub y: State<N>,
+    pub stats: Stats,
+    /// The `Stop` event that ended the run, if one did.
+    pub stopped_by: Option<usize>,
+}
+
+/// Step-size controller constants of Hairer's DOPRI5 (PI control, β = 0.04).
+const SAFETY: f64 = 0.9;
+const FAC_MIN: f64 = 0.2;
+const FAC_MAX: f64 = 10.0;
+const BETA: f64 = 0.04;
+
+/// Sign of `x`, with 0 for 0 (unlike `f64::signum`).
+pub fn sign(x: f64) -> f64 {
+    if x > 0.0 {
+        1.0
+    } else if x < 0.0 {
+        -1.0
+    } else {
+        0.0
+    }
+}
+
+fn counts(direction: Direction, sign_after: f64) -> bool {
+    match direction {
+        Direction::Both => true,
+        Direction::Rising => sign_after > 0.0,
+        Direction::Falling => sign_after < 0.0,
+    }
+}
+
+/// Integrates from `(t0, y0)` to `t_end`, reporting to `observer`.
+pub fn integrate<const N: usize, S, M, O>(
+    sys: &mut S,
+    method: &mut M,
+    t0: f64,
+    y0: State<N>,
+    t_end: f64,
+    opts: &Options,
+    cancel: &AtomicBool,
+    observer: &mut O,
+) -> Result<Outcome<N>, SolveError>
+where
+    S: OdeSystem<N>,
+    M: Method<N>,
+    O: Observer<N>,
+{
+    let mut stats = Stats::default();
+    let (mut t, mut y) = (t0, y0);
+    method.reset(sys, t, &y, &mut stats.rhs_evals);
+    let n_events = sys.events().len();
+    let mut last_sign: Vec<f64> = (0..n_events).map(|i| sign(sys.event(i, t, &y))).collect();
+
+    let (tol, mut h) = match opts.control {
+        Control::Adaptive(tol) => {
+            let h = initial_step(sys, method, t, &y, t_end - t, &tol, &mut stats.rhs_evals);
+            (tol, h.min(opts.max_step))
+        }
+        Control::Fixed(h) => (Tolerance { rtol: 1.0, atol: 1.0 }, h),
+    };
+    let mut previous_error: f64 = 1e-4;
+    let expo = 1.0 / M::ERROR_EXPONENT as f64;
+
+    while t < t_end {
+        if cancel.load(Ordering::Relaxed) {
+            return Err(SolveError::Cancelled { t });
+        }
+        if stats.steps_accepted + stats.steps_rejected >= opts.max_steps {
+            return Err(SolveError::StepBudget { t, steps: opts.max_steps });
+        }
+        if h <= 16.0 * f64::EPSILON * t.abs().max(1.0) {
+            return Err(SolveError::StepSizeUnderflow { t, h });
+        }
+        let last = t + h >= t_end;
+        let h_try = if last { t_end - t } else { h };
+        let attempt = method.attempt(sys, t, &y, h_try, &tol, &mut stats.rhs_evals);
+        let finite = attempt.y1.iter().all(|v| v.is_finite()) && attempt.error.is_finite();
+
+        if let Control::Adaptive(_) = opts.control {
+            if !finite || attempt.error > 1.0 {
+                stats.steps_rejected += 1;
+                let shrink = if finite {
+                    (attempt.error.powf(expo) / SAFETY).min(1.0 / FAC_MIN)
+                } else {
+                    1.0 / FAC_MIN
+                };
+                h = h_try / shrink;
+                continue;
+            }
+        } else if !finite {
+            return Err(SolveError::NonFinite { t });
+        }
+        stats.steps_accepted += 1;
+
+        // Events: find every sign change on this step, then keep the step up to the first
+        // that must end it.
+        let t1 = t + h_try;
+        let dense = attempt.dense;
+        let mut fired: Vec<(f64, usize, f64)> = Vec::new();
+        for i in 0..n_events {
+            let g1 = sign(sys.event(i, t1, &attempt.y1));
+            if g1 == 0.0 || g1 == last_sign[i] {
+                continue;
+            }
+            if last_sign[i] == 0.0 {
+                last_sign[i] = g1;
+                continue;
+            }
+            let g = |s: f64| sys.event(i, s, &dense.eval(s));
+            let g_start = -g1 * sys.event(i, t, &y).abs().max(f64::MIN_POSITIVE);
+            let tr = bracket_root(g, t, g_start, t1, sys.event(i, t1, &attempt.y1), opts.event_tolerance);
+            fired.push((tr, i, g1));
+        }
+        fired.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let cut = fired
+            .iter()
+            .position(|&(_, i, g1)| {
+                let spec = sys.events()[i];
+                spec.action != EventAction::Record && counts(spec.direction, g1)
+            })
+            .map(|k| fired[k].0);
+        let t_stop = cut.unwrap_or(t1);
+        observer.step(&dense, t_stop);
+
+        let y_stop = if cut.is_some() { dense.eval(t_stop) } else { attempt.y1 };
+        let mut stopped_by = None;
+        let mut switched = false;
+        for &(te, i, g1) in fired.iter().filter(|e| e.0 <= t_stop) {
+            last_sign[i] = g1;
+            let spec = sys.events()[i];
+            if !counts(spec.direction, g1) {
+                continue;
+            }
+            let ye = if te == t_stop { y_stop } else { dense.eval(te) };
+            observer.event(i, te, &ye);
+            match spec.action {
+                EventAction::Record => {}
+                EventAction::Stop => stopped_by = stopped_by.or(Some(i)),
+                EventAction::Switch => {
+                    sys.switch(i, te, &ye, g1);
+                    switched = true;
+                }
+            }
+        }
+
+        t = t_stop;
+        y = y_stop;
+        if let Err(reason) = sys.check(t, &y) {
+            return Err(SolveError::Diverged { t, reason });
+        }
+        if let Some(index) = stopped_by {
+            return Ok(Outcome { t, y, stats, stopped_by: Some(index) });
+        }
+        if cut.is_some() || switched {
+            method.reset(sys, t, &y, &mut stats.rhs_evals);
+        } else {
+            method.accept();
+        }
+
+        if let Control::Adaptive(_) = opts.control {
+            // PI step-size control (Hairer–Nørsett–Wanner I, §II.4, as in DOPRI5).
+            let err = attempt.error.max(1e-10);
+            let fac = err.powf(expo - 0.75 * BETA) / previous_error.powf(BETA) / SAFETY;
+            let fac = fac.clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN);
+            previous_error = err.max(1e-4);
+            if !last || cut.is_some() {
+                h = (h_try / fac).min(opts.max_step);
+            }
+        }
+    }
+    Ok(Outcome { t, y, stats, stopped_by: None })
+}
+
+/// Initial step of Hairer–Nørsett–Wanner I, §II.4 ("Starting step size").
+fn initial_step<const N: usize, S: OdeSystem<N>, M: Method<N>>(
+    sys: &S,
+    method: &M,
+    t: f64,
+    y: &State<N>,
+    span: f64,
+    tol: &Tolerance,
+    evals: &mut u64,
+) -> f64 {
+    let f0 = *method.derivative();
+    let scale = |v: &State<N>| tol.norm(v, y, y);
+    let d0 = scale(y);
+    let d1 = scale(&f0);
+    let h0 = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 };
+    let h0 = h0.min(span);
+    let f1 = sys.rhs(t + h0, &(y + f0 * h0));
+    *evals += 1;
+    let d2 = scale(&(f1 - f0)) / h0;
+    let order = M::ORDER as f64;
+    let h1 = if d1.max(d2) <= 1e-15 {
+        (h0 * 1e-3).max(1e-6)
+    } else {
+        (0.01 / d1.max(d2)).powf(1.0 / (order + 1.0))
+    };
+    (100.0 * h0).min(h1).min(span)
+}
