@@ -1,6 +1,7 @@
 //! The `tumble` binary: parses the command line and hands over to `cli` or `tui`.
 
 mod cli;
+mod tui;
 
 use clap::Parser;
 use std::process::ExitCode;

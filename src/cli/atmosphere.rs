@@ -14,7 +14,12 @@ pub enum Model {
 #[derive(Debug, Clone, clap::Args)]
 pub struct AtmosphereArgs {
     /// Geometric altitudes, m, from 0 to 1000000.
-    #[arg(long = "altitudes-m", value_delimiter = ',', required = true, allow_negative_numbers = true)]
+    #[arg(
+        long = "altitudes-m",
+        value_delimiter = ',',
+        required = true,
+        allow_negative_numbers = true
+    )]
     pub altitudes_m: Vec<String>,
     #[arg(long, value_enum, default_value = "ussa76")]
     pub model: Model,
@@ -36,9 +41,10 @@ struct Row {
 }
 
 fn parse_altitude(text: &str) -> Result<f64, CliError> {
-    let z: f64 = text.trim().parse().map_err(|_| {
-        CliError::Usage(format!("--altitudes-m: `{text}` is not a number"))
-    })?;
+    let z: f64 = text
+        .trim()
+        .parse()
+        .map_err(|_| CliError::Usage(format!("--altitudes-m: `{text}` is not a number")))?;
     if !(0.0..=MAX_ALTITUDE_M).contains(&z) {
         return Err(CliError::Usage(format!(
             "--altitudes-m: {text} is outside 0 to {MAX_ALTITUDE_M} m"
@@ -88,11 +94,17 @@ pub fn print(args: AtmosphereArgs) -> Result<(), CliError> {
             s
         }
         Format::Table => {
-            let mut s = format!("{:>12}  {:>12}  {:>9}  {:>12}\n", "altitude m", "density kg/m³", "T K", "p Pa");
+            let mut s = format!(
+                "{:>12}  {:>12}  {:>9}  {:>12}\n",
+                "altitude m", "density kg/m³", "T K", "p Pa"
+            );
             for r in &rows {
                 let t = r.temperature_k.map_or("–".into(), |t| format!("{t:.2}"));
                 let p = r.pressure_pa.map_or("–".into(), |p| format!("{p:.5e}"));
-                s.push_str(&format!("{:>12}  {:>13.5e}  {t:>9}  {p:>12}\n", r.altitude_m, r.density_kg_m3));
+                s.push_str(&format!(
+                    "{:>12}  {:>13.5e}  {t:>9}  {p:>12}\n",
+                    r.altitude_m, r.density_kg_m3
+                ));
             }
             s
         }

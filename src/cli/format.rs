@@ -44,7 +44,15 @@ pub fn summary_table(inputs: &Inputs, s: &Summary) -> String {
     let m = &s.mode;
     let mut rows: Vec<(&str, String)> = vec![
         ("preset", inputs.name.clone()),
-        ("model", format!("{} (root {}, {})", name(&s.model), name(&s.root), name(&s.solver))),
+        (
+            "model",
+            format!(
+                "{} (root {}, {})",
+                name(&s.model),
+                name(&s.root),
+                name(&s.solver)
+            ),
+        ),
         ("fall mode", m.kind.label().to_string()),
     ];
     if let Some(t) = m.transition_time_s {
@@ -59,17 +67,25 @@ pub fn summary_table(inputs: &Inputs, s: &Summary) -> String {
     }
     rows.push((
         "α̇ range",
-        format!("{} … {} rad/s", opt(m.alpha_rate_min_rad_s, 3), opt(m.alpha_rate_max_rad_s, 3)),
+        format!(
+            "{} … {} rad/s",
+            opt(m.alpha_rate_min_rad_s, 3),
+            opt(m.alpha_rate_max_rad_s, 3)
+        ),
     ));
     rows.push(("max |α̈|", format!("{:.4} rad/s²", s.alpha_acc_max_rad_s2)));
-    rows.push(("γ range", format!("{:.1} … {:.1} deg", s.gamma_min_deg, s.gamma_max_deg)));
+    rows.push((
+        "γ range",
+        format!("{:.1} … {:.1} deg", s.gamma_min_deg, s.gamma_max_deg),
+    ));
     let a = &s.analytic;
     rows.push((
         "small-angle regime",
         format!(
             "{} (ε̄ = {})",
             name(&a.case),
-            a.epsilon_bar.map_or_else(|| "∞".into(), |e| format!("{e:.3e}"))
+            a.epsilon_bar
+                .map_or_else(|| "∞".into(), |e| format!("{e:.3e}"))
         ),
     ));
     rows.push(match &s.impact {
@@ -98,13 +114,24 @@ pub fn summary_table(inputs: &Inputs, s: &Summary) -> String {
             st.steps_accepted, st.steps_rejected, st.rhs_evals
         ),
     ));
-    let width = rows.iter().map(|(l, _)| l.chars().count()).max().unwrap_or(0);
+    let width = rows
+        .iter()
+        .map(|(l, _)| display_width(l))
+        .max()
+        .unwrap_or(0);
     let mut out = String::new();
     for (label, value) in rows {
-        let pad = width - label.chars().count();
+        let pad = width - display_width(label);
         let _ = writeln!(out, "{label}{}  {value}", " ".repeat(pad));
     }
     out
+}
+
+/// Columns a label takes: combining marks (the dot of α̇) take none.
+fn display_width(s: &str) -> usize {
+    s.chars()
+        .filter(|c| !('\u{300}'..='\u{36f}').contains(c))
+        .count()
 }
 
 /// The name serde gives an enum value (the same words a preset uses).

@@ -1,9 +1,11 @@
 //! The headless commands of DESIGN.md's command-line contract.
 
 mod atmosphere;
-mod format;
+pub mod format;
+mod map;
 mod presets;
-mod run;
+pub mod run;
+mod sweep;
 
 use clap::{Parser, Subcommand, ValueEnum};
 use tumble::preset::InputError;
@@ -25,12 +27,37 @@ pub struct Args {
 
 #[derive(Debug, Subcommand)]
 pub enum Command {
+    /// Open the explorer on a preset (the default command).
+    Tui(TuiArgs),
     /// Run one preset and print its fall-mode summary or time series.
     Run(run::RunArgs),
+    /// Sweep one input over a list or a range of values.
+    Sweep(sweep::SweepArgs),
+    /// Map the fall mode over a grid of two inputs.
+    Map(map::MapArgs),
     /// List the embedded presets.
     Presets,
     /// Print the air density at some altitudes.
     Atmosphere(atmosphere::AtmosphereArgs),
+}
+
+#[derive(Debug, Clone, clap::Args)]
+pub struct TuiArgs {
+    /// An embedded preset name or a path to a preset file.
+    #[arg(default_value = tumble::preset::DEFAULT_PRESET)]
+    pub preset: String,
+    /// Draw with plain ASCII, for terminals without Unicode.
+    #[arg(long)]
+    pub ascii: bool,
+}
+
+impl Default for TuiArgs {
+    fn default() -> Self {
+        Self {
+            preset: tumble::preset::DEFAULT_PRESET.into(),
+            ascii: false,
+        }
+    }
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -64,8 +91,11 @@ impl CliError {
 
 pub fn dispatch(args: Args) -> Result<(), CliError> {
     match args.command {
-        None => run::run(run::RunArgs::default()),
+        None => crate::tui::open(TuiArgs::default()),
+        Some(Command::Tui(a)) => crate::tui::open(a),
         Some(Command::Run(a)) => run::run(a),
+        Some(Command::Sweep(a)) => sweep::run(a),
+        Some(Command::Map(a)) => map::run(a),
         Some(Command::Presets) => presets::list(),
         Some(Command::Atmosphere(a)) => atmosphere::print(a),
     }

@@ -22,7 +22,12 @@ pub struct RunArgs {
 
 impl Default for RunArgs {
     fn default() -> Self {
-        Self { preset: preset::DEFAULT_PRESET.into(), set: Vec::new(), format: Format::Table, out: None }
+        Self {
+            preset: preset::DEFAULT_PRESET.into(),
+            set: Vec::new(),
+            format: Format::Table,
+            out: None,
+        }
     }
 }
 

@@ -70,7 +70,12 @@ struct LayerBase {
 fn bases() -> &'static [LayerBase; 7] {
     static BASES: std::sync::OnceLock<[LayerBase; 7]> = std::sync::OnceLock::new();
     BASES.get_or_init(|| {
-        let mut b = LAYERS.map(|(h, lapse)| LayerBase { h, lapse, t: T0, p: P0 });
+        let mut b = LAYERS.map(|(h, lapse)| LayerBase {
+            h,
+            lapse,
+            t: T0,
+            p: P0,
+        });
         for i in 1..7 {
             let prev = b[i - 1];
             b[i].t = prev.t + prev.lapse * (b[i].h - prev.h);
@@ -97,7 +102,10 @@ fn layered(z: f64) -> (f64, f64) {
     let b = bases();
     let i = b.iter().rposition(|l| h >= l.h).unwrap_or(0);
     let base = &b[i];
-    (base.t + base.lapse * (h - base.h), pressure_in_layer(base, h))
+    (
+        base.t + base.lapse * (h - base.h),
+        pressure_in_layer(base, h),
+    )
 }
 
 fn upper_density(z_km: f64) -> f64 {

@@ -2,9 +2,7 @@
 //! state (α, α̇, V, γ, x, z).
 
 use super::body::Body;
-use super::formulation::{
-    Formulation, Sample, State6, frame_event, frame_sample, standard_events,
-};
+use super::formulation::{Formulation, Sample, State6, frame_event, frame_sample, standard_events};
 use crate::solver::{EventSpec, OdeSystem};
 
 #[derive(Debug, Clone)]

@@ -17,12 +17,22 @@ pub const EVENT_TURNING_POINT: usize = 2;
 /// the wake drag has a kink), ground contact while falling, and zeros of α̇.
 pub fn standard_events(stop_at_ground: bool) -> [EventSpec; 3] {
     [
-        EventSpec { action: EventAction::Switch, direction: Direction::Both },
         EventSpec {
-            action: if stop_at_ground { EventAction::Stop } else { EventAction::Record },
+            action: EventAction::Switch,
+            direction: Direction::Both,
+        },
+        EventSpec {
+            action: if stop_at_ground {
+                EventAction::Stop
+            } else {
+                EventAction::Record
+            },
             direction: Direction::Falling,
         },
-        EventSpec { action: EventAction::Record, direction: Direction::Both },
+        EventSpec {
+            action: EventAction::Record,
+            direction: Direction::Both,
+        },
     ]
 }
 

@@ -162,7 +162,10 @@ impl Default for RunSettings {
 
 impl Default for AtmosphereSettings {
     fn default() -> Self {
-        Self { model: AtmosphereKind::Ussa76, density_kg_m3: 1.225 }
+        Self {
+            model: AtmosphereKind::Ussa76,
+            density_kg_m3: 1.225,
+        }
     }
 }
 

@@ -2,8 +2,7 @@
 
 use super::body::Body;
 use super::formulation::{
-    EVENT_MOMENT_ZERO, Formulation, Sample, State6, frame_event, frame_sample,
-    standard_events,
+    EVENT_MOMENT_ZERO, Formulation, Sample, State6, frame_event, frame_sample, standard_events,
 };
 use super::inputs::Root;
 use crate::solver::{EventSpec, OdeSystem, sign};
@@ -127,7 +126,13 @@ impl Formulation for Reduced {
     fn sample(&self, t: f64, y: &State6) -> Sample {
         let rho = self.body.density(t, y[5]);
         let speed = self.speed(y[2], rho);
-        frame_sample(&self.body, t, y, speed, y[2] * self.body.aero.at(y[0]).moment)
+        frame_sample(
+            &self.body,
+            t,
+            y,
+            speed,
+            y[2] * self.body.aero.at(y[0]).moment,
+        )
     }
 
     fn body(&self) -> &Body {

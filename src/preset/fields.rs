@@ -25,7 +25,11 @@ impl Rule {
     }
 
     pub fn describe(self, unit: &str) -> String {
-        let u = if unit.is_empty() { String::new() } else { format!(" {unit}") };
+        let u = if unit.is_empty() {
+            String::new()
+        } else {
+            format!(" {unit}")
+        };
         match self {
             Rule::Finite => "must be a finite number".into(),
             Rule::Positive { max } => format!("must be > 0 and ≤ {max}{u}"),
@@ -44,9 +48,15 @@ pub enum Step {
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Kind {
-    Number { rule: Rule, step: Step },
+    Number {
+        rule: Rule,
+        step: Step,
+    },
     /// A number that may be left unset (`default` restores the derived value).
-    OptionalNumber { rule: Rule, step: Step },
+    OptionalNumber {
+        rule: Rule,
+        step: Step,
+    },
     Choice(&'static [&'static str]),
     Flag,
     Text,
@@ -166,10 +176,22 @@ fields! {
 }
 
 pub fn find(key: &str) -> Result<&'static Field, InputError> {
-    FIELDS.iter().find(|f| f.key == key).ok_or_else(|| InputError::UnknownKey {
-        key: key.to_string(),
-        known: FIELDS.iter().map(|f| f.key).collect::<Vec<_>>().join(", "),
-    })
+    FIELDS
+        .iter()
+        .find(|f| f.key == key)
+        .ok_or_else(|| InputError::UnknownKey {
+            key: key.to_string(),
+            known: FIELDS.iter().map(|f| f.key).collect::<Vec<_>>().join(", "),
+        })
+}
+
+/// A rule's bound as a person reads it: 1e12 rather than twelve zeros.
+fn format_bound(v: f64) -> String {
+    if v != 0.0 && !(1e-3..1e5).contains(&v.abs()) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
 }
 
 /// Shortest text that reads back as the same number.
@@ -192,8 +214,13 @@ fn unknown_choice(field: &Field, text: &str, allowed: &str) -> InputError {
     }
 }
 
-fn parse_choice<T: serde::de::DeserializeOwned>(field: &Field, text: &str) -> Result<T, InputError> {
-    let Kind::Choice(choices) = field.kind else { unreachable!("parse_choice on a choice field") };
+fn parse_choice<T: serde::de::DeserializeOwned>(
+    field: &Field,
+    text: &str,
+) -> Result<T, InputError> {
+    let Kind::Choice(choices) = field.kind else {
+        unreachable!("parse_choice on a choice field")
+    };
     serde_json::from_value(serde_json::Value::String(text.into()))
         .map_err(|_| unknown_choice(field, text, &choices.join(", ")))
 }

@@ -12,7 +12,10 @@ use std::path::Path;
 
 /// The shipped presets, compiled in so they work from any folder.
 pub const EMBEDDED: &[(&str, &str)] = &[
-    ("ariane5-frm", include_str!("../../presets/ariane5-frm.toml")),
+    (
+        "ariane5-frm",
+        include_str!("../../presets/ariane5-frm.toml"),
+    ),
     ("ariane5-om", include_str!("../../presets/ariane5-om.toml")),
 ];
 
@@ -30,7 +33,11 @@ pub fn parse(text: &str, source_name: &str) -> Result<Inputs, InputError> {
 }
 
 fn line_of(text: &str, offset: usize) -> usize {
-    text.as_bytes()[..offset.min(text.len())].iter().filter(|&&b| b == b'\n').count() + 1
+    text.as_bytes()[..offset.min(text.len())]
+        .iter()
+        .filter(|&&b| b == b'\n')
+        .count()
+        + 1
 }
 
 /// An embedded preset by name, or a preset file by path.
@@ -48,7 +55,11 @@ pub fn load(name_or_path: &str) -> Result<Inputs, InputError> {
     }
     Err(InputError::UnknownPreset {
         name: name_or_path.to_string(),
-        available: EMBEDDED.iter().map(|(n, _)| *n).collect::<Vec<_>>().join(", "),
+        available: EMBEDDED
+            .iter()
+            .map(|(n, _)| *n)
+            .collect::<Vec<_>>()
+            .join(", "),
     })
 }
 
@@ -70,8 +81,14 @@ pub fn to_toml(inputs: &Inputs) -> String {
 /// Writes `contents` to `path` through a temporary file in the same folder and a rename, so
 /// an existing file is replaced whole or not at all.
 pub fn write_atomically(path: &Path, contents: &str) -> std::io::Result<()> {
-    let dir = path.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("output");
+    let dir = path
+        .parent()
+        .filter(|d| !d.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    let name = path
+        .file_name()
+        .and_then(|n| n.to_str())
+        .unwrap_or("output");
     let tmp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
     let result = (|| {
         let mut file = std::fs::File::create(&tmp)?;

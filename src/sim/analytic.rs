@@ -53,8 +53,17 @@ impl Analytic {
         let epsilon_bar = -body.epsilon(initial_density) * cd0 * cd0 / cm_alpha;
         if epsilon_bar == 0.0 {
             // No friction drag: τ₀ is infinite and the oscillation (or divergence) undamped.
-            let case = if cm_alpha < 0.0 { Regime::Oscillatory } else { Regime::Divergent };
-            return Self { epsilon_bar: Some(0.0), nu_plus: None, nu_minus: None, case };
+            let case = if cm_alpha < 0.0 {
+                Regime::Oscillatory
+            } else {
+                Regime::Divergent
+            };
+            return Self {
+                epsilon_bar: Some(0.0),
+                nu_plus: None,
+                nu_minus: None,
+                case,
+            };
         }
         let (nu_plus, nu_minus) = exponents(epsilon_bar);
         let case = if epsilon_bar < 0.0 {
@@ -64,7 +73,12 @@ impl Analytic {
         } else {
             Regime::Monotonic
         };
-        Self { epsilon_bar: Some(epsilon_bar), nu_plus: Some(nu_plus), nu_minus: Some(nu_minus), case }
+        Self {
+            epsilon_bar: Some(epsilon_bar),
+            nu_plus: Some(nu_plus),
+            nu_minus: Some(nu_minus),
+            case,
+        }
     }
 }
 
@@ -81,7 +95,12 @@ enum EulerForm {
     /// α = e^{s/2}(c cos ωs + d sin ωs), s = ln(τ/τ₀).
     Oscillating { omega: f64, c: f64, d: f64 },
     /// α = a e^{ν₊ s} + b e^{ν₋ s}.
-    Real { nu_plus: f64, nu_minus: f64, a: f64, b: f64 },
+    Real {
+        nu_plus: f64,
+        nu_minus: f64,
+        a: f64,
+        b: f64,
+    },
     /// α = e^{s/2}(c + d s).
     Repeated { c: f64, d: f64 },
 }
@@ -96,13 +115,25 @@ impl EulerSolution {
         let slope = tau0 * rate0;
         let form = if disc < 0.0 {
             let omega = 0.5 * (-disc).sqrt();
-            EulerForm::Oscillating { omega, c: alpha0, d: (slope - 0.5 * alpha0) / omega }
+            EulerForm::Oscillating {
+                omega,
+                c: alpha0,
+                d: (slope - 0.5 * alpha0) / omega,
+            }
         } else if disc > 0.0 {
             let (nu_plus, nu_minus) = (0.5 * (1.0 + disc.sqrt()), 0.5 * (1.0 - disc.sqrt()));
             let a = (slope - nu_minus * alpha0) / (nu_plus - nu_minus);
-            EulerForm::Real { nu_plus, nu_minus, a, b: alpha0 - a }
+            EulerForm::Real {
+                nu_plus,
+                nu_minus,
+                a,
+                b: alpha0 - a,
+            }
         } else {
-            EulerForm::Repeated { c: alpha0, d: slope - 0.5 * alpha0 }
+            EulerForm::Repeated {
+                c: alpha0,
+                d: slope - 0.5 * alpha0,
+            }
         };
         Self { tau0, form }
     }
@@ -113,9 +144,12 @@ impl EulerSolution {
             EulerForm::Oscillating { omega, c, d } => {
                 (0.5 * s).exp() * (c * (omega * s).cos() + d * (omega * s).sin())
             }
-            EulerForm::Real { nu_plus, nu_minus, a, b } => {
-                a * (nu_plus * s).exp() + b * (nu_minus * s).exp()
-            }
+            EulerForm::Real {
+                nu_plus,
+                nu_minus,
+                a,
+                b,
+            } => a * (nu_plus * s).exp() + b * (nu_minus * s).exp(),
             EulerForm::Repeated { c, d } => (0.5 * s).exp() * (c + d * s),
         }
     }

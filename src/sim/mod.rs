@@ -4,6 +4,7 @@ pub mod analytic;
 pub mod mode;
 mod record;
 pub mod summary;
+pub mod sweep;
 
 use crate::model::body::Body;
 use crate::model::direct::Direct;
@@ -50,6 +51,15 @@ impl Run {
 
 /// Validates `inputs` and runs them; `cancel` is checked at every step.
 pub fn run(inputs: &Inputs, cancel: &AtomicBool) -> Result<Run, SimError> {
+    run_with_step_budget(inputs, cancel, STEP_BUDGET)
+}
+
+/// [`run`] with another step budget (accepted plus rejected steps).
+pub fn run_with_step_budget(
+    inputs: &Inputs,
+    cancel: &AtomicBool,
+    budget: u64,
+) -> Result<Run, SimError> {
     validate(inputs)?;
     let body = Body::new(inputs);
     let i = &inputs.initial;
@@ -61,24 +71,48 @@ pub fn run(inputs: &Inputs, cancel: &AtomicBool) -> Result<Run, SimError> {
     ];
     let stop = inputs.run.stop_at_ground;
     match inputs.run.model {
-        ModelKind::Reduced => solve(Reduced::new(body, inputs.run.root, stop, initial), inputs, cancel),
-        ModelKind::Direct => solve(Direct::new(body, stop, initial), inputs, cancel),
+        ModelKind::Reduced => solve(
+            Reduced::new(body, inputs.run.root, stop, initial),
+            inputs,
+            cancel,
+            budget,
+        ),
+        ModelKind::Direct => solve(Direct::new(body, stop, initial), inputs, cancel, budget),
     }
 }
 
-fn solve<F: Formulation>(mut sys: F, inputs: &Inputs, cancel: &AtomicBool) -> Result<Run, SimError> {
+fn solve<F: Formulation>(
+    mut sys: F,
+    inputs: &Inputs,
+    cancel: &AtomicBool,
+    budget: u64,
+) -> Result<Run, SimError> {
     let r = &inputs.run;
-    let opts = Options { max_steps: STEP_BUDGET, ..Options::adaptive(r.rtol, r.atol) };
+    let opts = Options {
+        max_steps: budget,
+        ..Options::adaptive(r.rtol, r.atol)
+    };
     let mut recorder = Recorder::new(r.output_step_s, r.duration_s);
     let y0 = sys.initial_state();
     let initial = sys.sample(0.0, &y0);
     // A body that starts on the ground moving down has landed at t = 0.
     let lands_at_start = initial.altitude <= 0.0 && initial.world_vz <= 0.0;
-    let duration = if lands_at_start && r.stop_at_ground { 0.0 } else { r.duration_s };
+    let duration = if lands_at_start && r.stop_at_ground {
+        0.0
+    } else {
+        r.duration_s
+    };
     let outcome = match r.solver {
-        SolverKind::Dopri5 => {
-            integrate(&mut sys, &mut Dopri5::new(), 0.0, y0, duration, &opts, cancel, &mut recorder)
-        }
+        SolverKind::Dopri5 => integrate(
+            &mut sys,
+            &mut Dopri5::new(),
+            0.0,
+            y0,
+            duration,
+            &opts,
+            cancel,
+            &mut recorder,
+        ),
         SolverKind::Rosenbrock23 => integrate(
             &mut sys,
             &mut Rosenbrock23::new(),
@@ -96,11 +130,16 @@ fn solve<F: Formulation>(mut sys: F, inputs: &Inputs, cancel: &AtomicBool) -> Re
     if lands_at_start {
         kinds[0] = PointKind::Impact;
     }
-    let turning: Vec<usize> = (0..kinds.len()).filter(|&i| kinds[i] == PointKind::TurningPoint).collect();
+    let turning: Vec<usize> = (0..kinds.len())
+        .filter(|&i| kinds[i] == PointKind::TurningPoint)
+        .collect();
     let fall_mode = mode::analyse(&samples, &turning);
     let body = sys.body();
     let analytic = Analytic::new(body, body.density(0.0, 0.0));
-    let impact = kinds.iter().position(|&k| k == PointKind::Impact).map(|i| &samples[i]);
+    let impact = kinds
+        .iter()
+        .position(|&k| k == PointKind::Impact)
+        .map(|i| &samples[i]);
     let summary = Summary::new(
         (r.model, r.root, r.solver),
         fall_mode,
@@ -109,5 +148,9 @@ fn solve<F: Formulation>(mut sys: F, inputs: &Inputs, cancel: &AtomicBool) -> Re
         impact,
         outcome.stats,
     );
-    Ok(Run { samples, kinds, summary })
+    Ok(Run {
+        samples,
+        kinds,
+        summary,
+    })
 }

@@ -123,13 +123,20 @@ mod tests {
         (0..=(t_end as usize * 10))
             .map(|k| {
                 let t = k as f64 / 10.0;
-                Sample { t, alpha: alpha(t), alpha_rate: rate(t), ..Sample::default() }
+                Sample {
+                    t,
+                    alpha: alpha(t),
+                    alpha_rate: rate(t),
+                    ..Sample::default()
+                }
             })
             .collect()
     }
 
     fn turning_points(s: &[Sample]) -> Vec<usize> {
-        (1..s.len()).filter(|&i| s[i - 1].alpha_rate * s[i].alpha_rate < 0.0).collect()
+        (1..s.len())
+            .filter(|&i| s[i - 1].alpha_rate * s[i].alpha_rate < 0.0)
+            .collect()
     }
 
     #[test]
@@ -157,8 +164,20 @@ mod tests {
     fn tumbling_then_captured_is_frm_to_om() {
         // Rotates 2π in 50 s, then oscillates with period 40 s about 2π.
         let w = 2.0 * PI / 40.0;
-        let alpha = |t: f64| if t < 50.0 { 0.04 * PI * t + 0.0 } else { 2.0 * PI + 0.2 * (w * (t - 50.0)).sin() };
-        let rate = |t: f64| if t < 50.0 { 0.04 * PI } else { 0.2 * w * (w * (t - 50.0)).cos() };
+        let alpha = |t: f64| {
+            if t < 50.0 {
+                0.04 * PI * t + 0.0
+            } else {
+                2.0 * PI + 0.2 * (w * (t - 50.0)).sin()
+            }
+        };
+        let rate = |t: f64| {
+            if t < 50.0 {
+                0.04 * PI
+            } else {
+                0.2 * w * (w * (t - 50.0)).cos()
+            }
+        };
         let s = series(alpha, rate, 200.0);
         let m = analyse(&s, &turning_points(&s));
         assert_eq!(m.kind, ModeKind::FrmToOm);
@@ -170,8 +189,20 @@ mod tests {
     #[test]
     fn oscillation_that_breaks_into_tumbling_is_om_to_frm() {
         let w = 2.0 * PI / 40.0;
-        let alpha = |t: f64| if t < 100.0 { 0.2 * (w * t).sin() } else { 0.05 * (t - 100.0) };
-        let rate = |t: f64| if t < 100.0 { 0.2 * w * (w * t).cos() } else { 0.05 };
+        let alpha = |t: f64| {
+            if t < 100.0 {
+                0.2 * (w * t).sin()
+            } else {
+                0.05 * (t - 100.0)
+            }
+        };
+        let rate = |t: f64| {
+            if t < 100.0 {
+                0.2 * w * (w * t).cos()
+            } else {
+                0.05
+            }
+        };
         let s = series(alpha, rate, 200.0);
         let m = analyse(&s, &turning_points(&s));
         assert_eq!(m.kind, ModeKind::OmToFrm);

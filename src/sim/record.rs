@@ -24,7 +24,12 @@ impl Recorder {
     pub fn new(step: f64, duration: f64) -> Self {
         // The small allowance keeps t = duration on the grid despite rounding in duration/step.
         let last = (duration / step * (1.0 + 1e-12)).floor() as u64;
-        Self { step, next: 0, last, points: Vec::with_capacity(last as usize + 64) }
+        Self {
+            step,
+            next: 0,
+            last,
+            points: Vec::with_capacity(last as usize + 64),
+        }
     }
 
     /// Adds the final state if the grid did not end exactly there, and sorts by time.

@@ -71,7 +71,10 @@ impl Summary {
             root: settings.1,
             solver: settings.2,
             mode,
-            alpha_acc_max_rad_s2: samples.iter().map(|s| s.alpha_acc.abs()).fold(0.0, f64::max),
+            alpha_acc_max_rad_s2: samples
+                .iter()
+                .map(|s| s.alpha_acc.abs())
+                .fold(0.0, f64::max),
             analytic,
             gamma_min_deg: gamma_min.to_degrees(),
             gamma_max_deg: gamma_max.to_degrees(),

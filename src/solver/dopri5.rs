@@ -57,7 +57,10 @@ impl<const N: usize> Default for Dopri5<N> {
 
 impl<const N: usize> Dopri5<N> {
     pub fn new() -> Self {
-        Self { f0: State::zeros(), f1: State::zeros() }
+        Self {
+            f0: State::zeros(),
+            f1: State::zeros(),
+        }
     }
 }
 
@@ -135,7 +138,11 @@ impl<const N: usize> Method<N> for Dopri5<N> {
         Attempt {
             y1,
             error: tol.norm(&err, y, &y1),
-            dense: Dopri5Dense { t0: t, h, r: [*y, dy, r3, r4, r5] },
+            dense: Dopri5Dense {
+                t0: t,
+                h,
+                r: [*y, dy, r3, r4, r5],
+            },
         }
     }
 

@@ -38,7 +38,10 @@ impl Options {
     }
 
     pub fn fixed(h: f64) -> Self {
-        Self { control: Control::Fixed(h), ..Self::adaptive(1.0, 1.0) }
+        Self {
+            control: Control::Fixed(h),
+            ..Self::adaptive(1.0, 1.0)
+        }
     }
 }
 
@@ -111,7 +114,13 @@ where
             let h = initial_step(sys, method, t, &y, t_end - t, &tol, &mut stats.rhs_evals);
             (tol, h.min(opts.max_step))
         }
-        Control::Fixed(h) => (Tolerance { rtol: 1.0, atol: 1.0 }, h),
+        Control::Fixed(h) => (
+            Tolerance {
+                rtol: 1.0,
+                atol: 1.0,
+            },
+            h,
+        ),
     };
     let mut previous_error: f64 = 1e-4;
     let expo = 1.0 / M::ERROR_EXPONENT as f64;
@@ -121,7 +130,10 @@ where
             return Err(SolveError::Cancelled { t });
         }
         if stats.steps_accepted + stats.steps_rejected >= opts.max_steps {
-            return Err(SolveError::StepBudget { t, steps: opts.max_steps });
+            return Err(SolveError::StepBudget {
+                t,
+                steps: opts.max_steps,
+            });
         }
         if h <= 16.0 * f64::EPSILON * t.abs().max(1.0) {
             return Err(SolveError::StepSizeUnderflow { t, h });
@@ -163,7 +175,14 @@ where
             }
             let g = |s: f64| sys.event(i, s, &dense.eval(s));
             let g_start = -g1 * sys.event(i, t, &y).abs().max(f64::MIN_POSITIVE);
-            let tr = bracket_root(g, t, g_start, t1, sys.event(i, t1, &attempt.y1), opts.event_tolerance);
+            let tr = bracket_root(
+                g,
+                t,
+                g_start,
+                t1,
+                sys.event(i, t1, &attempt.y1),
+                opts.event_tolerance,
+            );
             fired.push((tr, i, g1));
         }
         fired.sort_by(|a, b| a.0.total_cmp(&b.0));
@@ -177,7 +196,11 @@ where
         let t_stop = cut.unwrap_or(t1);
         observer.step(&dense, t_stop);
 
-        let y_stop = if cut.is_some() { dense.eval(t_stop) } else { attempt.y1 };
+        let y_stop = if cut.is_some() {
+            dense.eval(t_stop)
+        } else {
+            attempt.y1
+        };
         let mut stopped_by = None;
         let mut switched = false;
         for &(te, i, g1) in fired.iter().filter(|e| e.0 <= t_stop) {
@@ -204,7 +227,12 @@ where
             return Err(SolveError::Diverged { t, reason });
         }
         if let Some(index) = stopped_by {
-            return Ok(Outcome { t, y, stats, stopped_by: Some(index) });
+            return Ok(Outcome {
+                t,
+                y,
+                stats,
+                stopped_by: Some(index),
+            });
         }
         if cut.is_some() || switched {
             method.reset(sys, t, &y, &mut stats.rhs_evals);
@@ -223,7 +251,12 @@ where
             }
         }
     }
-    Ok(Outcome { t, y, stats, stopped_by: None })
+    Ok(Outcome {
+        t,
+        y,
+        stats,
+        stopped_by: None,
+    })
 }
 
 /// Initial step of Hairer–Nørsett–Wanner I, §II.4 ("Starting step size").
@@ -240,7 +273,11 @@ fn initial_step<const N: usize, S: OdeSystem<N>, M: Method<N>>(
     let scale = |v: &State<N>| tol.norm(v, y, y);
     let d0 = scale(y);
     let d1 = scale(&f0);
-    let h0 = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 };
+    let h0 = if d0 < 1e-5 || d1 < 1e-5 {
+        1e-6
+    } else {
+        0.01 * d0 / d1
+    };
     let h0 = h0.min(span);
     let f1 = sys.rhs(t + h0, &(y + f0 * h0));
     *evals += 1;

@@ -163,7 +163,10 @@ impl fmt::Display for SolveError {
         match self {
             SolveError::Cancelled { t } => write!(f, "cancelled at t = {t:.3} s"),
             SolveError::StepBudget { t, steps } => {
-                write!(f, "gave up at t = {t:.3} s after {steps} steps (step budget)")
+                write!(
+                    f,
+                    "gave up at t = {t:.3} s after {steps} steps (step budget)"
+                )
             }
             SolveError::StepSizeUnderflow { t, h } => {
                 write!(f, "step size fell to {h:.3e} s at t = {t:.6} s")

@@ -54,7 +54,10 @@ mod tests {
     fn finds_cosine_zero_to_tolerance() {
         let t = bracket_root(f64::cos, 0.0, 1.0, 3.0, 3f64.cos(), 1e-13);
         assert!((t - std::f64::consts::FRAC_PI_2).abs() < 1e-12, "{t}");
-        assert!(t.cos() < 0.0 || t.cos() == 0.0, "the returned end is on the new sign's side");
+        assert!(
+            t.cos() < 0.0 || t.cos() == 0.0,
+            "the returned end is on the new sign's side"
+        );
     }
 
     #[test]

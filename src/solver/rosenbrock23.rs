@@ -29,7 +29,11 @@ impl<const N: usize> Default for Rosenbrock23<N> {
 
 impl<const N: usize> Rosenbrock23<N> {
     pub fn new() -> Self {
-        Self { f0: State::zeros(), f1: State::zeros(), jacobian: None }
+        Self {
+            f0: State::zeros(),
+            f1: State::zeros(),
+            jacobian: None,
+        }
     }
 
     fn differentiate<S: OdeSystem<N>>(
@@ -118,7 +122,10 @@ where
         let lu = w.lu();
         // A singular W (h far too large for this Jacobian) yields a non-finite attempt,
         // which the driver rejects and retries with a smaller step.
-        let solve = |b: State<N>| lu.solve(&b).unwrap_or_else(|| State::from_element(f64::NAN));
+        let solve = |b: State<N>| {
+            lu.solve(&b)
+                .unwrap_or_else(|| State::from_element(f64::NAN))
+        };
         let f0 = self.f0;
         let k1 = solve(f0 + df_dt * (h * D));
         let f1 = sys.rhs(t + 0.5 * h, &(y + k1 * (0.5 * h)));
@@ -132,7 +139,13 @@ where
         Attempt {
             y1,
             error: tol.norm(&err, y, &y1),
-            dense: Rosenbrock23Dense { t0: t, h, y0: *y, k1, k2 },
+            dense: Rosenbrock23Dense {
+                t0: t,
+                h,
+                y0: *y,
+                k1,
+                k2,
+            },
         }
     }
 

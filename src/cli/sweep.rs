@@ -1,0 +1,14 @@
+//! `tumble sweep` (issue 4): not built yet.
+
+use super::CliError;
+
+#[derive(Debug, Clone, clap::Args)]
+pub struct SweepArgs {
+    /// An embedded preset name or a path to a preset file.
+    #[arg(default_value = tumble::preset::DEFAULT_PRESET)]
+    pub preset: String,
+}
+
+pub fn run(_args: SweepArgs) -> Result<(), CliError> {
+    Err(CliError::Usage("tumble sweep is not built yet".into()))
+}
