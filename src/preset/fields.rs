@@ -32,9 +32,13 @@ impl Rule {
         };
         match self {
             Rule::Finite => "must be a finite number".into(),
-            Rule::Positive { max } => format!("must be > 0 and ≤ {max}{u}"),
-            Rule::NonNegative { max } => format!("must be ≥ 0 and ≤ {max}{u}"),
-            Rule::Between { min, max } => format!("must be between {min} and {max}{u}"),
+            Rule::Positive { max } => format!("must be > 0 and ≤ {}{u}", format_bound(max)),
+            Rule::NonNegative { max } => format!("must be ≥ 0 and ≤ {}{u}", format_bound(max)),
+            Rule::Between { min, max } => format!(
+                "must be between {} and {}{u}",
+                format_bound(min),
+                format_bound(max)
+            ),
         }
     }
 }
