@@ -1,5 +1,6 @@
 //! Aerodynamic coefficients as functions of the angle of attack (MODEL.md §2).
 
+use crate::solver::sign;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
@@ -37,12 +38,20 @@ pub struct Aero {
 impl Aero {
     #[inline]
     pub fn at(&self, alpha: f64) -> Coefficients {
+        self.at_on_branch(alpha, sign(alpha.sin()))
+    }
+
+    /// The coefficients with |sin α| taken as `sin_sign`·sin α, where `sin_sign` is the sign
+    /// of sin α on the current stretch: equal to [`Aero::at`] there, and continued smoothly
+    /// past α = 0° or 180°, where the wake drag has a kink that the solver meets as an event.
+    #[inline]
+    pub fn at_on_branch(&self, alpha: f64, sin_sign: f64) -> Coefficients {
         match self.kind {
             AeroKind::FullCircle => {
                 let (s, c) = alpha.sin_cos();
                 let half_sin_2a = s * c;
                 let lift = self.lift_slope * half_sin_2a;
-                let abs_s = s.abs();
+                let abs_s = sin_sign * s;
                 // Friction, induced (parabolic polar) and Rayleigh's flat-plate wake drag.
                 let drag = self.friction_drag
                     + self.induced_drag_factor * lift * lift
@@ -79,5 +88,29 @@ impl Aero {
             AeroKind::FullCircle => self.moment_slope * (2.0 * alpha).cos(),
             AeroKind::SmallAngle => self.moment_slope,
         }
+    }
+}
+
+/// sign(sin α) just after the start: that of sin α, or where sin α = 0 the sign it takes as
+/// α moves (+1 at rest, where either branch gives the same drag).
+pub fn initial_sin_sign(alpha: f64, alpha_rate: f64) -> f64 {
+    let (s, c) = alpha.sin_cos();
+    match sign(s) {
+        0.0 => match sign(c * alpha_rate) {
+            0.0 => 1.0,
+            k => k,
+        },
+        k => k,
+    }
+}
+
+/// sign(sin α) after a zero of C_M ∝ sin α cos α: it flips where sin α is the factor that
+/// vanished.
+pub fn sin_sign_after_moment_zero(alpha: f64, sin_sign: f64) -> f64 {
+    let (s, c) = alpha.sin_cos();
+    if s.abs() < c.abs() {
+        -sin_sign
+    } else {
+        sin_sign
     }
 }

@@ -15,6 +15,8 @@ const M0: f64 = 0.0289644;
 const R0: f64 = 6_356_766.0;
 const T0: f64 = 288.15;
 const P0: f64 = 101_325.0;
+/// ρ₀ = p₀M₀/(R*T₀) = 1.2250 kg/m³.
+const SEA_LEVEL_DENSITY: f64 = P0 * M0 / (R_STAR * T0);
 /// Geometric altitude of the top of the seventh layer (84.852 km geopotential).
 const LAYERS_TOP_M: f64 = 86_000.0;
 
@@ -123,8 +125,10 @@ fn upper_density(z_km: f64) -> f64 {
 /// Density of the 1976 standard at geometric altitude `z` (m). Below 0 m it is the sea-level
 /// density (MODEL.md §3: runs may continue past ground contact).
 pub fn ussa76_density(z: f64) -> f64 {
-    let z = z.max(0.0);
-    if z <= LAYERS_TOP_M {
+    if z <= 0.0 {
+        // Runs past ground contact spend most of their time here: skip the power law.
+        SEA_LEVEL_DENSITY
+    } else if z <= LAYERS_TOP_M {
         let (t, p) = layered(z);
         p * M0 / (R_STAR * t)
     } else {

@@ -1,5 +1,6 @@
 //! The source's formulation in its regular q-form (MODEL.md §4.1): state (α, α̇, q, γ, x, z).
 
+use super::aero::{initial_sin_sign, sin_sign_after_moment_zero};
 use super::body::Body;
 use super::formulation::{
     EVENT_MOMENT_ZERO, Formulation, Sample, State6, frame_event, frame_sample, standard_events,
@@ -18,6 +19,8 @@ pub struct Reduced {
     /// sign(C_M) on the current stretch between two of its zeros.
     moment_sign: f64,
     events: [EventSpec; 3],
+    /// sign(sin α) on the current stretch (see `Aero::at_on_branch`).
+    sin_sign: f64,
     y0: State6,
     q0: f64,
     v0: f64,
@@ -44,6 +47,7 @@ impl Reduced {
             root: root.sign(),
             moment_sign,
             events: standard_events(stop_at_ground),
+            sin_sign: initial_sin_sign(alpha, alpha_rate),
             y0: State6::from([alpha, alpha_rate, q0, gamma, 0.0, 0.0]),
             q0,
             v0: speed,
@@ -65,7 +69,7 @@ impl OdeSystem<6> for Reduced {
     fn rhs(&self, t: f64, y: &State6) -> State6 {
         let (alpha, alpha_rate, q, gamma) = (y[0], y[1], y[2], y[3]);
         let rho = self.body.density(t, y[5]);
-        let c = self.body.aero.at(alpha);
+        let c = self.body.aero.at_on_branch(alpha, self.sin_sign);
         let speed = self.speed(q, rho);
         // q̇ = s·sign(C_M)·√(2ε)|C_D| q^{3/2}; q·√|q| keeps q = 0 a fixed point if a step
         // overshoots it.
@@ -94,9 +98,10 @@ impl OdeSystem<6> for Reduced {
         frame_event(&self.body, index, t, y)
     }
 
-    fn switch(&mut self, index: usize, _t: f64, _y: &State6, sign_after: f64) {
+    fn switch(&mut self, index: usize, _t: f64, y: &State6, sign_after: f64) {
         if index == EVENT_MOMENT_ZERO {
             self.moment_sign = sign(self.body.aero.moment_slope) * sign_after;
+            self.sin_sign = sin_sign_after_moment_zero(y[0], self.sin_sign);
         }
     }
 

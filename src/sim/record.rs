@@ -32,12 +32,12 @@ impl Recorder {
         }
     }
 
-    /// Adds the final state if the grid did not end exactly there, and sorts by time.
+    /// Adds the final state if the grid did not end exactly there. The driver reports in
+    /// time order, so the points are already sorted.
     pub fn finish(mut self, t: f64, y: State6) -> Vec<(f64, State6, PointKind)> {
         if self.points.last().is_none_or(|p| p.0 < t) {
             self.points.push((t, y, PointKind::End));
         }
-        self.points.sort_by(|a, b| a.0.total_cmp(&b.0));
         self.points
     }
 }

@@ -47,8 +47,8 @@ impl Options {
 
 /// Receives the solution as it is computed.
 pub trait Observer<const N: usize> {
-    /// The solution on `[dense.t0(), t_end]`, where `t_end ≤ dense.t1()` when an event cut
-    /// the step short.
+    /// The solution on `[dense.t0(), t_end]`. Called once or more per step, with `t_end`
+    /// growing up to `dense.t1()`, or to an event that cut the step short.
     fn step<D: DenseOutput<N>>(&mut self, dense: &D, t_end: f64);
     fn event(&mut self, index: usize, t: f64, y: &State<N>);
 }
@@ -60,6 +60,16 @@ pub struct Outcome<const N: usize> {
     pub stats: Stats,
     /// The `Stop` event that ended the run, if one did.
     pub stopped_by: Option<usize>,
+}
+
+/// A sign change of one event function within a step.
+struct Crossing {
+    t: f64,
+    index: usize,
+    sign_after: f64,
+    /// Whether its direction is one the event watches.
+    counted: bool,
+    action: EventAction,
 }
 
 /// Step-size controller constants of Hairer's DOPRI5 (PI control, β = 0.04).
@@ -122,7 +132,8 @@ where
             h,
         ),
     };
-    let mut previous_error: f64 = 1e-4;
+    let mut ln_previous_error = 1e-4f64.ln();
+    let mut rejected_last = false;
     let expo = 1.0 / M::ERROR_EXPONENT as f64;
 
     while t < t_end {
@@ -152,6 +163,7 @@ where
                     1.0 / FAC_MIN
                 };
                 h = h_try / shrink;
+                rejected_last = true;
                 continue;
             }
         } else if !finite {
@@ -160,66 +172,67 @@ where
         stats.steps_accepted += 1;
 
         // Events: find every sign change on this step, then keep the step up to the first
-        // that must end it.
+        // that must end it. Grid points and events reach the observer in time order.
         let t1 = t + h_try;
         let dense = attempt.dense;
-        let mut fired: Vec<(f64, usize, f64)> = Vec::new();
+        let mut crossings: Vec<Crossing> = Vec::new();
         for i in 0..n_events {
-            let g1 = sign(sys.event(i, t1, &attempt.y1));
-            if g1 == 0.0 || g1 == last_sign[i] {
+            let g1 = sys.event(i, t1, &attempt.y1);
+            let sign_after = sign(g1);
+            if sign_after == 0.0 || sign_after == last_sign[i] {
                 continue;
             }
             if last_sign[i] == 0.0 {
-                last_sign[i] = g1;
+                last_sign[i] = sign_after;
                 continue;
             }
+            // The value at t is forced to the old sign: after a located event it may sit a
+            // rounding error on the wrong side of zero.
+            let g0 = -sign_after * sys.event(i, t, &y).abs().max(f64::MIN_POSITIVE);
             let g = |s: f64| sys.event(i, s, &dense.eval(s));
-            let g_start = -g1 * sys.event(i, t, &y).abs().max(f64::MIN_POSITIVE);
-            let tr = bracket_root(
-                g,
-                t,
-                g_start,
-                t1,
-                sys.event(i, t1, &attempt.y1),
-                opts.event_tolerance,
-            );
-            fired.push((tr, i, g1));
+            let te = bracket_root(g, t, g0, t1, g1, opts.event_tolerance);
+            let spec = sys.events()[i];
+            let counted = counts(spec.direction, sign_after);
+            crossings.push(Crossing {
+                t: te,
+                index: i,
+                sign_after,
+                counted,
+                action: spec.action,
+            });
         }
-        fired.sort_by(|a, b| a.0.total_cmp(&b.0));
-        let cut = fired
+        crossings.sort_by(|a, b| a.t.total_cmp(&b.t));
+        let cut = crossings
             .iter()
-            .position(|&(_, i, g1)| {
-                let spec = sys.events()[i];
-                spec.action != EventAction::Record && counts(spec.direction, g1)
-            })
-            .map(|k| fired[k].0);
-        let t_stop = cut.unwrap_or(t1);
-        observer.step(&dense, t_stop);
-
+            .position(|c| c.counted && c.action != EventAction::Record);
+        crossings.truncate(cut.map_or(crossings.len(), |k| k + 1));
+        let t_stop = cut.map_or(t1, |k| crossings[k].t);
         let y_stop = if cut.is_some() {
             dense.eval(t_stop)
         } else {
             attempt.y1
         };
+
         let mut stopped_by = None;
-        let mut switched = false;
-        for &(te, i, g1) in fired.iter().filter(|e| e.0 <= t_stop) {
-            last_sign[i] = g1;
-            let spec = sys.events()[i];
-            if !counts(spec.direction, g1) {
+        for c in &crossings {
+            last_sign[c.index] = c.sign_after;
+            if !c.counted {
                 continue;
             }
-            let ye = if te == t_stop { y_stop } else { dense.eval(te) };
-            observer.event(i, te, &ye);
-            match spec.action {
+            observer.step(&dense, c.t);
+            let ye = if c.t == t_stop {
+                y_stop
+            } else {
+                dense.eval(c.t)
+            };
+            observer.event(c.index, c.t, &ye);
+            match c.action {
                 EventAction::Record => {}
-                EventAction::Stop => stopped_by = stopped_by.or(Some(i)),
-                EventAction::Switch => {
-                    sys.switch(i, te, &ye, g1);
-                    switched = true;
-                }
+                EventAction::Stop => stopped_by = stopped_by.or(Some(c.index)),
+                EventAction::Switch => sys.switch(c.index, c.t, &ye, c.sign_after),
             }
         }
+        observer.step(&dense, t_stop);
 
         t = t_stop;
         y = y_stop;
@@ -234,7 +247,7 @@ where
                 stopped_by: Some(index),
             });
         }
-        if cut.is_some() || switched {
+        if cut.is_some() {
             method.reset(sys, t, &y, &mut stats.rhs_evals);
         } else {
             method.accept();
@@ -242,13 +255,18 @@ where
 
         if let Control::Adaptive(_) = opts.control {
             // PI step-size control (Hairer–Nørsett–Wanner I, §II.4, as in DOPRI5).
-            let err = attempt.error.max(1e-10);
-            let fac = err.powf(expo - 0.75 * BETA) / previous_error.powf(BETA) / SAFETY;
+            let ln_err = attempt.error.max(1e-10).ln();
+            let fac = ((expo - 0.75 * BETA) * ln_err - BETA * ln_previous_error).exp() / SAFETY;
             let fac = fac.clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN);
-            previous_error = err.max(1e-4);
+            ln_previous_error = ln_err.max(1e-4f64.ln());
             if !last || cut.is_some() {
                 h = (h_try / fac).min(opts.max_step);
+                if rejected_last {
+                    // As in DOPRI5: no growth right after a rejection.
+                    h = h.min(h_try);
+                }
             }
+            rejected_last = false;
         }
     }
     Ok(Outcome {
