@@ -149,7 +149,8 @@ where
         if h <= 16.0 * f64::EPSILON * t.abs().max(1.0) {
             return Err(SolveError::StepSizeUnderflow { t, h });
         }
-        let last = t + h >= t_end;
+        // As in DOPRI5: stretch the step to the end rather than leave a sliver after it.
+        let last = t + 1.01 * h >= t_end;
         let h_try = if last { t_end - t } else { h };
         let attempt = method.attempt(sys, t, &y, h_try, &tol, &mut stats.rhs_evals);
         let finite = attempt.y1.iter().all(|v| v.is_finite()) && attempt.error.is_finite();
