@@ -112,11 +112,14 @@ impl OdeSystem<6> for Reduced {
                  this root has no bounded solution here"
             ));
         }
-        let speed = self.speed(y[2], self.body.density(t, y[5]));
-        if speed > SPEED_GROWTH_LIMIT * self.v0 {
+        let rho = self.body.density(t, y[5]);
+        if self.speed(y[2], rho) > SPEED_GROWTH_LIMIT * self.v0 {
+            let rho0 = self.body.density(0.0, 0.0);
             return Err(format!(
-                "the speed grew past {SPEED_GROWTH_LIMIT:e} times V0 (the reduced form ties V to q \
-                 and so to the density; try run.model = direct)"
+                "the speed V = √(2Iq/(ρSl)) grew past {SPEED_GROWTH_LIMIT:e} times V0 (q changed by a \
+                 factor {}, ρ fell by a factor {}); run.model = direct ties V to neither",
+                readable_factor(y[2] / self.q0),
+                readable_factor(rho0 / rho)
             ));
         }
         Ok(())
@@ -142,5 +145,13 @@ impl Formulation for Reduced {
 
     fn body(&self) -> &Body {
         &self.body
+    }
+}
+
+fn readable_factor(v: f64) -> String {
+    if (0.01..1000.0).contains(&v) {
+        format!("{v:.2}")
+    } else {
+        format!("{v:.1e}")
     }
 }

@@ -32,12 +32,12 @@ impl Rule {
         };
         match self {
             Rule::Finite => "must be a finite number".into(),
-            Rule::Positive { max } => format!("must be > 0 and ≤ {}{u}", format_bound(max)),
-            Rule::NonNegative { max } => format!("must be ≥ 0 and ≤ {}{u}", format_bound(max)),
+            Rule::Positive { max } => format!("must be > 0 and ≤ {}{u}", format_number(max)),
+            Rule::NonNegative { max } => format!("must be ≥ 0 and ≤ {}{u}", format_number(max)),
             Rule::Between { min, max } => format!(
                 "must be between {} and {}{u}",
-                format_bound(min),
-                format_bound(max)
+                format_number(min),
+                format_number(max)
             ),
         }
     }
@@ -189,18 +189,14 @@ pub fn find(key: &str) -> Result<&'static Field, InputError> {
         })
 }
 
-/// A rule's bound as a person reads it: 1e12 rather than twelve zeros.
-fn format_bound(v: f64) -> String {
-    if v != 0.0 && !(1e-3..1e5).contains(&v.abs()) {
+/// Shortest text that reads back as the same number, in exponent form when it is very large
+/// or very small.
+pub fn format_number(v: f64) -> String {
+    if v != 0.0 && v.is_finite() && !(1e-4..1e6).contains(&v.abs()) {
         format!("{v:e}")
     } else {
         format!("{v}")
     }
-}
-
-/// Shortest text that reads back as the same number.
-pub fn format_number(v: f64) -> String {
-    format!("{v}")
 }
 
 fn choice_name<T: serde::Serialize>(value: &T) -> String {

@@ -23,10 +23,18 @@ pub const DEFAULT_PRESET: &str = "ariane5-frm";
 
 /// Parses and validates a preset; `source_name` names it in error messages.
 pub fn parse(text: &str, source_name: &str) -> Result<Inputs, InputError> {
-    let inputs: Inputs = toml::from_str(text).map_err(|e| InputError::Toml {
-        source_name: source_name.to_string(),
-        line: e.span().map_or(1, |s| line_of(text, s.start)),
-        message: e.message().to_string(),
+    let inputs: Inputs = toml::from_str(text).map_err(|e| {
+        let line = e.span().map_or(1, |s| line_of(text, s.start));
+        let source = text
+            .lines()
+            .nth(line - 1)
+            .map(str::trim)
+            .unwrap_or_default();
+        InputError::Toml {
+            source_name: source_name.to_string(),
+            line,
+            message: format!("{} (in `{source}`)", e.message().trim_end()),
+        }
     })?;
     validate(&inputs)?;
     Ok(inputs)
@@ -63,15 +71,19 @@ pub fn load(name_or_path: &str) -> Result<Inputs, InputError> {
     })
 }
 
-/// Applies `KEY=VALUE` overrides in order, each validated like the file.
+/// Applies `KEY=VALUE` overrides in order, validated like the file: all of them or, on the
+/// first error, none.
 pub fn apply_overrides(inputs: &mut Inputs, assignments: &[String]) -> Result<(), InputError> {
+    let mut next = inputs.clone();
     for arg in assignments {
         let (key, value) = arg
             .split_once('=')
             .ok_or_else(|| InputError::BadAssignment { arg: arg.clone() })?;
-        fields::set(inputs, key.trim(), value)?;
+        fields::set(&mut next, key.trim(), value)?;
     }
-    validate(inputs)
+    validate(&next)?;
+    *inputs = next;
+    Ok(())
 }
 
 pub fn to_toml(inputs: &Inputs) -> String {
