@@ -1,0 +1,256 @@
+//! The command-line contract of DESIGN.md, on the real binary.
+
+use serde_json::Value;
+use std::process::{Command, Output};
+
+fn tumble(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_tumble"))
+        .args(args)
+        .output()
+        .expect("binary runs")
+}
+
+fn stdout(out: &Output) -> String {
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+fn stderr(out: &Output) -> String {
+    String::from_utf8_lossy(&out.stderr).into_owned()
+}
+
+fn json(args: &[&str]) -> Value {
+    let out = tumble(args);
+    assert!(out.status.success(), "{args:?}: {}", stderr(&out));
+    serde_json::from_slice(&out.stdout).expect("valid JSON")
+}
+
+fn keys(v: &Value) -> Vec<&str> {
+    let mut k: Vec<&str> = v
+        .as_object()
+        .expect("an object")
+        .keys()
+        .map(String::as_str)
+        .collect();
+    k.sort_unstable();
+    k
+}
+
+#[test]
+fn run_json_has_the_contract_shape() {
+    let v = json(&["run", "ariane5-om", "--format", "json"]);
+    for key in [
+        "model",
+        "root",
+        "mode",
+        "alpha_acc_max_rad_s2",
+        "analytic",
+        "gamma_min_deg",
+        "gamma_max_deg",
+        "impact",
+        "end",
+        "stats",
+    ] {
+        assert!(v.get(key).is_some(), "missing {key}");
+    }
+    assert_eq!(
+        keys(&v["mode"]),
+        [
+            "alpha_rate_max_rad_s",
+            "alpha_rate_min_rad_s",
+            "amplitude_deg",
+            "centre_deg",
+            "kind",
+            "period_s",
+            "transition_time_s"
+        ]
+    );
+    assert_eq!(
+        keys(&v["analytic"]),
+        ["case", "epsilon_bar", "nu_minus", "nu_plus"]
+    );
+    assert_eq!(
+        keys(&v["impact"]),
+        ["flight_path_deg", "speed_m_s", "time_s", "x_m"]
+    );
+    assert_eq!(
+        keys(&v["end"]),
+        ["alpha_deg", "altitude_m", "speed_m_s", "time_s", "x_m"]
+    );
+    assert_eq!(
+        keys(&v["stats"]),
+        ["rhs_evals", "steps_accepted", "steps_rejected"]
+    );
+    assert_eq!(
+        (v["model"].as_str(), v["root"].as_str()),
+        (Some("reduced"), Some("plus"))
+    );
+    assert_eq!(v["mode"]["kind"], "OM");
+    assert!(v["mode"]["transition_time_s"].is_null());
+    assert_eq!(v["analytic"]["case"], "oscillatory");
+    assert_eq!(v["analytic"]["nu_plus"][0], 0.5);
+    assert_eq!(v["end"]["time_s"], 200.0);
+}
+
+#[test]
+fn run_without_ground_contact_reports_a_null_impact() {
+    let v = json(&["run", "--set", "run.duration_s=10", "--format", "json"]);
+    assert!(v["impact"].is_null());
+    assert_eq!(v["mode"]["kind"], "undetermined");
+    assert!(v["mode"]["period_s"].is_null());
+}
+
+#[test]
+fn set_overrides_reach_the_run() {
+    let v = json(&[
+        "run",
+        "--set",
+        "run.root=minus",
+        "--set",
+        "run.model=direct",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(
+        (v["root"].as_str(), v["model"].as_str()),
+        (Some("minus"), Some("direct"))
+    );
+}
+
+#[test]
+fn run_csv_is_the_time_series_on_the_output_grid_plus_events() {
+    let out = tumble(&["run", "ariane5-om", "--format", "csv"]);
+    assert!(out.status.success());
+    let text = stdout(&out);
+    let mut lines = text.lines();
+    assert_eq!(
+        lines.next(),
+        Some("t_s,alpha_deg,alpha_rate_deg_s,alpha_acc_rad_s2,speed_m_s,gamma_deg,x_m,altitude_m")
+    );
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|x| x.parse().expect("a number")).collect())
+        .collect();
+    assert!(rows.iter().all(|r| r.len() == 8));
+    let grid = rows.iter().filter(|r| r[0].fract() == 0.0).count();
+    assert!(grid >= 201, "{grid} grid rows");
+    assert!(rows.len() > grid, "events add rows");
+    assert!(rows.windows(2).all(|w| w[0][0] <= w[1][0]), "time order");
+    assert_eq!(rows[0][1], 5.0);
+}
+
+#[test]
+fn out_writes_the_same_text_to_a_file() {
+    let path = std::env::temp_dir().join(format!("tumble-cli-{}.json", std::process::id()));
+    let p = path.to_str().expect("utf-8 path");
+    let out = tumble(&["run", "--format", "json", "--out", p]);
+    assert!(out.status.success() && out.stdout.is_empty());
+    let written = std::fs::read(&path).expect("written");
+    assert_eq!(written, tumble(&["run", "--format", "json"]).stdout);
+    let _ = std::fs::remove_file(&path);
+}
+
+#[test]
+fn table_is_for_people() {
+    let text = stdout(&tumble(&["run", "ariane5-frm"]));
+    assert!(text.contains("fall mode") && text.contains("FRM") && text.contains("impact"));
+}
+
+#[test]
+fn presets_lists_the_embedded_presets() {
+    let text = stdout(&tumble(&["presets"]));
+    assert!(text.contains("ariane5-frm") && text.contains("ariane5-om"));
+}
+
+#[test]
+fn atmosphere_json_gives_density_per_altitude() {
+    let v = json(&[
+        "atmosphere",
+        "--altitudes-m",
+        "0,11000,100000",
+        "--format",
+        "json",
+    ]);
+    let rows = v.as_array().expect("an array");
+    assert_eq!(rows.len(), 3);
+    assert_eq!(rows[0]["altitude_m"], 0.0);
+    assert!((rows[0]["density_kg_m3"].as_f64().expect("number") - 1.225).abs() < 1e-4);
+    assert!(
+        rows[2].get("temperature_k").is_none(),
+        "not defined above 86 km"
+    );
+    let v = json(&[
+        "atmosphere",
+        "--altitudes-m",
+        "5000",
+        "--model",
+        "constant",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(v[0]["density_kg_m3"], 1.225);
+}
+
+#[test]
+fn bad_input_exits_2_with_one_line_naming_the_key() {
+    let fixture = "tests/fixtures/invalid/unknown_key.toml";
+    let cases: &[(&[&str], &str)] = &[
+        (&["run", "--set", "rocket.mass_kg=abc"], "rocket.mass_kg"),
+        (
+            &["run", "--set", "initial.speed_m_s=NaN"],
+            "initial.speed_m_s",
+        ),
+        (&["run", "--set", "rocket.radius_m=0"], "rocket.radius_m"),
+        (&["run", "--set", "rocket.mass_kg=-1"], "rocket.mass_kg"),
+        (&["run", "--set", "rocket.colour=red"], "rocket.colour"),
+        (&["run", "--set", "run.model=planer"], "run.model"),
+        (
+            &["run", "--set", "initial.altitude_m=1000001"],
+            "initial.altitude_m",
+        ),
+        (
+            &["run", "--set", "initial.altitude_m=-5"],
+            "initial.altitude_m",
+        ),
+        (
+            &["run", "--set", "run.output_step_s=1e-12"],
+            "run.output_step_s",
+        ),
+        (&["run", "--set", "run.duration_s=1e300"], "run.duration_s"),
+        (&["run", "missing-preset.toml"], "missing-preset.toml"),
+        (&["run", "no-such-preset"], "no-such-preset"),
+        (&["run", fixture], "masss_kg"),
+        (&["atmosphere", "--altitudes-m", "2000000"], "--altitudes-m"),
+        (&["atmosphere", "--altitudes-m", "-1"], "--altitudes-m"),
+        (&["atmosphere", "--altitudes-m", "high"], "--altitudes-m"),
+    ];
+    for (args, names) in cases {
+        let out = tumble(args);
+        let err = stderr(&out);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert_eq!(
+            err.trim_end().lines().count(),
+            1,
+            "{args:?}: one line, got {err}"
+        );
+        assert!(err.contains(names), "{args:?}: `{err}` lacks `{names}`");
+        assert!(out.stdout.is_empty());
+    }
+}
+
+#[test]
+fn a_diverged_run_exits_1_and_says_when_and_why() {
+    // Straight up at 3 km/s: in `reduced` the speed follows the falling density without bound.
+    let out = tumble(&[
+        "run",
+        "--set",
+        "initial.flight_path_deg=90",
+        "--set",
+        "initial.speed_m_s=3000",
+    ]);
+    let err = stderr(&out);
+    assert_eq!(out.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("diverged at t =") && err.contains("V0"),
+        "{err}"
+    );
+    assert!(!err.contains("NaN") && out.stdout.is_empty());
+}

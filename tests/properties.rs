@@ -1,0 +1,218 @@
+//! No input makes the library panic, and a run that succeeds has no NaN in its output.
+
+use proptest::prelude::*;
+use std::sync::atomic::AtomicBool;
+use tumble::model::aero::AeroKind;
+use tumble::model::atmosphere::AtmosphereKind;
+use tumble::model::{Inputs, ModelKind, Root, SolverKind};
+use tumble::preset::fields;
+
+/// A small step budget keeps wild but valid inputs quick: they end with a typed error.
+const BUDGET: u64 = 5_000;
+
+/// Any f64 at all, with the awkward ones and values near the Ariane defaults made likely.
+fn number(typical: f64) -> impl Strategy<Value = f64> {
+    prop_oneof![
+        3 => (-3.0..3.0f64).prop_map(move |k| typical * 10f64.powf(k)),
+        2 => (-3.0..3.0f64).prop_map(move |k| -typical * 10f64.powf(k)),
+        2 => any::<f64>(),
+        1 => prop::sample::select(vec![0.0, -0.0, f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 1e300, -1e300, 1e-300, f64::MIN_POSITIVE]),
+    ]
+}
+
+fn inputs() -> impl Strategy<Value = Inputs> {
+    let rocket = (
+        number(780_000.0),
+        number(2.7),
+        number(50.5),
+        number(-1.5),
+        number(0.0955),
+        number(0.05),
+        number(1.24),
+        prop::option::of(number(2.84e6)),
+    );
+    let initial = (
+        number(85.0),
+        number(1.0),
+        number(150.0),
+        number(80.0),
+        number(1.0),
+        number(2000.0),
+    );
+    let run = (
+        number(200.0),
+        number(1.0),
+        prop::sample::select(vec![ModelKind::Reduced, ModelKind::Direct]),
+        prop::sample::select(vec![Root::Plus, Root::Minus]),
+        prop::sample::select(vec![SolverKind::Dopri5, SolverKind::Rosenbrock23]),
+        number(1e-6),
+        number(1e-10),
+        any::<bool>(),
+    );
+    let env = (
+        prop::sample::select(vec![AeroKind::FullCircle, AeroKind::SmallAngle]),
+        prop::sample::select(vec![AtmosphereKind::Ussa76, AtmosphereKind::Constant]),
+        number(1.225),
+    );
+    (rocket, initial, run, env).prop_map(|(r, i, u, e)| {
+        let mut inputs = Inputs::default();
+        let k = &mut inputs.rocket;
+        (
+            k.mass_kg,
+            k.radius_m,
+            k.height_m,
+            k.cp_cm_offset_m,
+            k.lift_slope_per_rad,
+        ) = (r.0, r.1, r.2, r.3, r.4);
+        (k.friction_drag, k.induced_drag_factor, k.inertia_kg_m2) = (r.5, r.6, r.7);
+        let n = &mut inputs.initial;
+        (
+            n.alpha_deg,
+            n.alpha_rate_deg_s,
+            n.speed_m_s,
+            n.flight_path_deg,
+            n.x_m,
+            n.altitude_m,
+        ) = i;
+        let s = &mut inputs.run;
+        (s.duration_s, s.output_step_s, s.model, s.root, s.solver) = (u.0, u.1, u.2, u.3, u.4);
+        (s.rtol, s.atol, s.stop_at_ground) = (u.5, u.6, u.7);
+        (
+            inputs.aero.model,
+            inputs.atmosphere.model,
+            inputs.atmosphere.density_kg_m3,
+        ) = e;
+        inputs
+    })
+}
+
+/// `typical` × 10^k for k in ±`decades`: positive, within every rule, but far from typical.
+fn scaled(typical: f64, decades: f64) -> impl Strategy<Value = f64> {
+    (-decades..decades).prop_map(move |k| typical * 10f64.powf(k))
+}
+
+/// Inputs that pass validation yet reach the corners of the space: tiny and huge bodies,
+/// fast spins, thin air, loose and tight tolerances.
+fn valid_inputs() -> impl Strategy<Value = Inputs> {
+    let rocket = (
+        scaled(780_000.0, 4.0),
+        scaled(2.7, 2.0),
+        scaled(50.5, 2.0),
+        -20.0..20.0f64,
+        scaled(0.0955, 2.0),
+        prop_oneof![Just(0.0), scaled(0.05, 2.0)],
+        prop_oneof![Just(0.0), scaled(1.24, 2.0)],
+        prop::option::of(scaled(2.84e6, 4.0)),
+    );
+    let initial = (
+        -1000.0..1000.0f64,
+        -200.0..200.0f64,
+        scaled(150.0, 1.5),
+        -360.0..360.0f64,
+        0.0..1e6f64,
+    );
+    let run = (
+        1.0..400.0f64,
+        scaled(1.0, 1.0),
+        scaled(1e-7, 4.0),
+        scaled(1e-10, 3.0),
+        any::<bool>(),
+    );
+    let choices = (
+        prop::sample::select(vec![ModelKind::Reduced, ModelKind::Direct]),
+        prop::sample::select(vec![Root::Plus, Root::Minus]),
+        prop::sample::select(vec![SolverKind::Dopri5, SolverKind::Rosenbrock23]),
+        prop::sample::select(vec![AeroKind::FullCircle, AeroKind::SmallAngle]),
+        prop::sample::select(vec![AtmosphereKind::Ussa76, AtmosphereKind::Constant]),
+        scaled(0.1, 3.0),
+    );
+    (rocket, initial, run, choices).prop_map(|(r, i, u, c)| {
+        let mut inputs = Inputs::default();
+        let k = &mut inputs.rocket;
+        (
+            k.mass_kg,
+            k.radius_m,
+            k.height_m,
+            k.cp_cm_offset_m,
+            k.lift_slope_per_rad,
+        ) = (r.0, r.1, r.2, r.3, r.4);
+        (k.friction_drag, k.induced_drag_factor, k.inertia_kg_m2) = (r.5, r.6, r.7);
+        let n = &mut inputs.initial;
+        (
+            n.alpha_deg,
+            n.alpha_rate_deg_s,
+            n.speed_m_s,
+            n.flight_path_deg,
+            n.altitude_m,
+        ) = i;
+        let s = &mut inputs.run;
+        (
+            s.duration_s,
+            s.output_step_s,
+            s.rtol,
+            s.atol,
+            s.stop_at_ground,
+        ) = u;
+        (s.model, s.root, s.solver) = (c.0, c.1, c.2);
+        (
+            inputs.aero.model,
+            inputs.atmosphere.model,
+            inputs.atmosphere.density_kg_m3,
+        ) = (c.3, c.4, c.5);
+        inputs
+    })
+}
+
+fn assert_finite(run: &tumble::sim::Run) -> Result<(), TestCaseError> {
+    for s in &run.samples {
+        let values = [
+            s.t,
+            s.alpha,
+            s.alpha_rate,
+            s.alpha_acc,
+            s.speed,
+            s.gamma,
+            s.x,
+            s.altitude,
+        ];
+        prop_assert!(values.iter().all(|v| v.is_finite()), "{s:?}");
+    }
+    let json = serde_json::to_string(&run.summary).expect("serializes");
+    prop_assert!(!json.contains("NaN") && !json.contains("inf"), "{json}");
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 128, failure_persistence: None, ..ProptestConfig::default() })]
+
+    #[test]
+    fn valid_extremes_solve_or_fail_with_a_typed_error(inputs in valid_inputs()) {
+        prop_assert!(tumble::preset::validate(&inputs).is_ok());
+        let result = tumble::sim::run_with_step_budget(&inputs, &AtomicBool::new(false), BUDGET);
+        match result {
+            Ok(run) => assert_finite(&run)?,
+            Err(e) => prop_assert!(matches!(e, tumble::sim::SimError::Solve(_)), "{e}"),
+        }
+    }
+
+    #[test]
+    fn no_input_panics_and_success_is_finite(inputs in inputs()) {
+        if let Ok(run) = tumble::sim::run_with_step_budget(&inputs, &AtomicBool::new(false), BUDGET) {
+            assert_finite(&run)?;
+        }
+    }
+
+    #[test]
+    fn no_text_panics_the_preset_parser(text in "\\PC{0,200}") {
+        let _ = tumble::preset::parse(&text, "fuzz");
+    }
+
+    #[test]
+    fn no_text_panics_an_override(index in 0..fields::FIELDS.len(), text in "\\PC{0,30}") {
+        let mut inputs = Inputs::default();
+        let before = inputs.clone();
+        if fields::set(&mut inputs, fields::FIELDS[index].key, &text).is_err() {
+            prop_assert_eq!(inputs, before);
+        }
+    }
+}
