@@ -38,8 +38,7 @@ fn errors<M: Method<2>>(mut method: M, steps: u32) -> (f64, f64) {
     let out = integrate(
         &mut Rational,
         &mut method,
-        0.0,
-        exact(0.0),
+        (0.0, exact(0.0)),
         t_end,
         &Options::fixed(t_end / steps as f64),
         &AtomicBool::new(false),

@@ -95,7 +95,7 @@ pub fn print(args: AtmosphereArgs) -> Result<(), CliError> {
         }
         Format::Table => {
             let mut s = format!(
-                "{:>12}  {:>12}  {:>9}  {:>12}\n",
+                "{:>12}  {:>13}  {:>9}  {:>12}\n",
                 "altitude m", "density kg/m³", "T K", "p Pa"
             );
             for r in &rows {

@@ -1,8 +1,8 @@
 //! Output formats: a table for people, JSON and CSV for scripts.
 
 use std::fmt::Write;
-use tumble::model::Inputs;
 use tumble::model::formulation::Sample;
+use tumble::model::{Inputs, ModelKind};
 use tumble::sim::summary::Summary;
 
 pub fn json<T: serde::Serialize>(value: &T) -> String {
@@ -44,15 +44,7 @@ pub fn summary_table(inputs: &Inputs, s: &Summary) -> String {
     let m = &s.mode;
     let mut rows: Vec<(&str, String)> = vec![
         ("preset", inputs.name.clone()),
-        (
-            "model",
-            format!(
-                "{} (root {}, {})",
-                name(&s.model),
-                name(&s.root),
-                name(&s.solver)
-            ),
-        ),
+        ("model", model_label(s)),
         ("fall mode", m.kind.label().to_string()),
     ];
     if let Some(t) = m.transition_time_s {
@@ -125,6 +117,14 @@ pub fn summary_table(inputs: &Inputs, s: &Summary) -> String {
         let _ = writeln!(out, "{label}{}  {value}", " ".repeat(pad));
     }
     out
+}
+
+/// The formulation and integrator; the root only where it applies.
+pub fn model_label(s: &Summary) -> String {
+    match s.model {
+        ModelKind::Reduced => format!("reduced (root {}, {})", name(&s.root), name(&s.solver)),
+        _ => format!("{} ({})", name(&s.model), name(&s.solver)),
+    }
 }
 
 /// Columns a label takes: combining marks (the dot of α̇) take none.

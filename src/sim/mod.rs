@@ -106,8 +106,7 @@ fn solve<F: Formulation>(
         SolverKind::Dopri5 => integrate(
             &mut sys,
             &mut Dopri5::new(),
-            0.0,
-            y0,
+            (0.0, y0),
             duration,
             &opts,
             cancel,
@@ -116,8 +115,7 @@ fn solve<F: Formulation>(
         SolverKind::Rosenbrock23 => integrate(
             &mut sys,
             &mut Rosenbrock23::new(),
-            0.0,
-            y0,
+            (0.0, y0),
             duration,
             &opts,
             cancel,

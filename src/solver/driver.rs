@@ -97,12 +97,11 @@ fn counts(direction: Direction, sign_after: f64) -> bool {
     }
 }
 
-/// Integrates from `(t0, y0)` to `t_end`, reporting to `observer`.
+/// Integrates from `start = (t0, y0)` to `t_end`, reporting to `observer`.
 pub fn integrate<const N: usize, S, M, O>(
     sys: &mut S,
     method: &mut M,
-    t0: f64,
-    y0: State<N>,
+    start: (f64, State<N>),
     t_end: f64,
     opts: &Options,
     cancel: &AtomicBool,
@@ -114,7 +113,7 @@ where
     O: Observer<N>,
 {
     let mut stats = Stats::default();
-    let (mut t, mut y) = (t0, y0);
+    let (mut t, mut y) = start;
     method.reset(sys, t, &y, &mut stats.rhs_evals);
     let n_events = sys.events().len();
     let mut last_sign: Vec<f64> = (0..n_events).map(|i| sign(sys.event(i, t, &y))).collect();
@@ -177,14 +176,14 @@ where
         let t1 = t + h_try;
         let dense = attempt.dense;
         let mut crossings: Vec<Crossing> = Vec::new();
-        for i in 0..n_events {
+        for (i, last) in last_sign.iter_mut().enumerate() {
             let g1 = sys.event(i, t1, &attempt.y1);
             let sign_after = sign(g1);
-            if sign_after == 0.0 || sign_after == last_sign[i] {
+            if sign_after == 0.0 || sign_after == *last {
                 continue;
             }
-            if last_sign[i] == 0.0 {
-                last_sign[i] = sign_after;
+            if *last == 0.0 {
+                *last = sign_after;
                 continue;
             }
             // The value at t is forced to the old sign: after a located event it may sit a
