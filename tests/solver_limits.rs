@@ -1,0 +1,100 @@
+//! No input can hang or poison a run: cancellation, the step budget and blow-ups end it with
+//! a typed error that says when.
+
+mod common;
+
+use common::preset_with;
+use std::sync::atomic::AtomicBool;
+use tumble::sim::{SimError, run_with_step_budget};
+use tumble::solver::{
+    DenseOutput, Dopri5, Observer, OdeSystem, Options, Rosenbrock23, SolveError, State, integrate,
+};
+
+struct Ignore;
+
+impl Observer<1> for Ignore {
+    fn step<D: DenseOutput<1>>(&mut self, _: &D, _: f64) {}
+    fn event(&mut self, _: usize, _: f64, _: &State<1>) {}
+}
+
+/// y' = y², y(0) = 1: y = 1/(1 − t) blows up at t = 1.
+struct BlowUp;
+
+impl OdeSystem<1> for BlowUp {
+    fn rhs(&self, _: f64, y: &State<1>) -> State<1> {
+        State::<1>::new(y[0] * y[0])
+    }
+}
+
+#[test]
+fn a_cancelled_run_stops_at_its_first_check() {
+    let inputs = preset_with("ariane5-frm", &[]);
+    let err = tumble::sim::run(&inputs, &AtomicBool::new(true)).expect_err("cancelled");
+    assert_eq!(err, SimError::Solve(SolveError::Cancelled { t: 0.0 }));
+}
+
+#[test]
+fn the_step_budget_ends_a_run_that_needs_more_steps() {
+    let inputs = preset_with("ariane5-frm", &[("run.rtol", "1e-13")]);
+    match run_with_step_budget(&inputs, &AtomicBool::new(false), 50) {
+        Err(SimError::Solve(SolveError::StepBudget { t, steps })) => {
+            assert_eq!(steps, 50);
+            assert!(t > 0.0 && t < 200.0);
+        }
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
+fn a_solution_that_blows_up_ends_with_an_error_near_the_singularity() {
+    let cancel = AtomicBool::new(false);
+    let opts = Options::adaptive(1e-8, 1e-10);
+    let start = (0.0, State::<1>::new(1.0));
+    let e5 = integrate(
+        &mut BlowUp,
+        &mut Dopri5::new(),
+        start,
+        2.0,
+        &opts,
+        &cancel,
+        &mut Ignore,
+    );
+    let e23 = integrate(
+        &mut BlowUp,
+        &mut Rosenbrock23::new(),
+        start,
+        2.0,
+        &opts,
+        &cancel,
+        &mut Ignore,
+    );
+    for err in [e5.expect_err("blows up"), e23.expect_err("blows up")] {
+        assert!(
+            matches!(
+                err,
+                SolveError::StepSizeUnderflow { .. } | SolveError::StepBudget { .. }
+            ),
+            "{err}"
+        );
+        assert!((err.time() - 1.0).abs() < 1e-3, "{err}");
+    }
+}
+
+#[test]
+fn a_root_that_grows_without_bound_is_reported_as_diverged() {
+    // Straight up at 3 km/s in `reduced`: V = √(2Iq/(ρSl)) grows as the air thins.
+    let inputs = preset_with(
+        "ariane5-frm",
+        &[
+            ("initial.flight_path_deg", "90"),
+            ("initial.speed_m_s", "3000"),
+        ],
+    );
+    match tumble::sim::run(&inputs, &AtomicBool::new(false)) {
+        Err(SimError::Solve(SolveError::Diverged { t, reason })) => {
+            assert!(t > 0.0 && t < 20.0, "{t}");
+            assert!(reason.contains("V0"), "{reason}");
+        }
+        other => panic!("{other:?}"),
+    }
+}
