@@ -1,10 +1,8 @@
 //! The integration loop shared by every method: step-size control, events, cancellation,
 //! the step budget and divergence checks.
 
-use super::roots::bracket_root;
-use super::{
-    DenseOutput, Direction, EventAction, Method, OdeSystem, SolveError, State, Stats, Tolerance,
-};
+use super::events::crossings_on_step;
+use super::{DenseOutput, EventAction, Method, OdeSystem, SolveError, State, Stats, Tolerance};
 use std::sync::atomic::{AtomicBool, Ordering};
 
 /// How step sizes are chosen.
@@ -62,16 +60,6 @@ pub struct Outcome<const N: usize> {
     pub stopped_by: Option<usize>,
 }
 
-/// A sign change of one event function within a step.
-struct Crossing {
-    t: f64,
-    index: usize,
-    sign_after: f64,
-    /// Whether its direction is one the event watches.
-    counted: bool,
-    action: EventAction,
-}
-
 /// Step-size controller constants of Hairer's DOPRI5 (PI control, β = 0.04).
 const SAFETY: f64 = 0.9;
 const FAC_MIN: f64 = 0.2;
@@ -86,14 +74,6 @@ pub fn sign(x: f64) -> f64 {
         -1.0
     } else {
         0.0
-    }
-}
-
-fn counts(direction: Direction, sign_after: f64) -> bool {
-    match direction {
-        Direction::Both => true,
-        Direction::Rising => sign_after > 0.0,
-        Direction::Falling => sign_after < 0.0,
     }
 }
 
@@ -171,54 +151,27 @@ where
         }
         stats.steps_accepted += 1;
 
-        // Events: find every sign change on this step, then keep the step up to the first
-        // that must end it. Grid points and events reach the observer in time order.
         let t1 = t + h_try;
         let dense = attempt.dense;
-        let mut crossings: Vec<Crossing> = Vec::new();
-        for (i, last) in last_sign.iter_mut().enumerate() {
-            let g1 = sys.event(i, t1, &attempt.y1);
-            let sign_after = sign(g1);
-            if sign_after == 0.0 || sign_after == *last {
-                continue;
-            }
-            if *last == 0.0 {
-                *last = sign_after;
-                continue;
-            }
-            // The value at t is forced to the old sign: after a located event it may sit a
-            // rounding error on the wrong side of zero.
-            let g0 = -sign_after * sys.event(i, t, &y).abs().max(f64::MIN_POSITIVE);
-            let g = |s: f64| sys.event(i, s, &dense.eval(s));
-            let te = bracket_root(g, t, g0, t1, g1, opts.event_tolerance);
-            let spec = sys.events()[i];
-            let counted = counts(spec.direction, sign_after);
-            crossings.push(Crossing {
-                t: te,
-                index: i,
-                sign_after,
-                counted,
-                action: spec.action,
-            });
-        }
-        crossings.sort_by(|a, b| a.t.total_cmp(&b.t));
-        let cut = crossings
-            .iter()
-            .position(|c| c.counted && c.action != EventAction::Record);
-        crossings.truncate(cut.map_or(crossings.len(), |k| k + 1));
-        let t_stop = cut.map_or(t1, |k| crossings[k].t);
+        let crossings = crossings_on_step(
+            sys,
+            &dense,
+            (t, &y),
+            (t1, &attempt.y1),
+            &mut last_sign,
+            opts,
+        );
+        let cut = crossings.last().filter(|c| c.ends_step()).map(|c| c.t);
+        let t_stop = cut.unwrap_or(t1);
         let y_stop = if cut.is_some() {
             dense.eval(t_stop)
         } else {
             attempt.y1
         };
 
+        // Grid points and events reach the observer in time order.
         let mut stopped_by = None;
-        for c in &crossings {
-            last_sign[c.index] = c.sign_after;
-            if !c.counted {
-                continue;
-            }
+        for c in crossings.iter().filter(|c| c.counted) {
             observer.step(&dense, c.t);
             let ye = if c.t == t_stop {
                 y_stop
@@ -228,7 +181,7 @@ where
             observer.event(c.index, c.t, &ye);
             match c.action {
                 EventAction::Record => {}
-                EventAction::Stop => stopped_by = stopped_by.or(Some(c.index)),
+                EventAction::Stop => stopped_by = Some(c.index),
                 EventAction::Switch => sys.switch(c.index, c.t, &ye, c.sign_after),
             }
         }

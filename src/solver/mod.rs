@@ -5,6 +5,7 @@
 
 mod dopri5;
 mod driver;
+mod events;
 mod roots;
 mod rosenbrock23;
 
