@@ -59,6 +59,11 @@ impl Body {
         rho * self.area * self.length * speed * speed / (2.0 * self.inertia)
     }
 
+    /// S / (2m): lift and drag accelerations are this · ρ V² C.
+    pub fn force_per_mass(&self) -> f64 {
+        self.area / (2.0 * self.mass)
+    }
+
     /// The mass ratio ε = ρ S I / (m² l).
     pub fn epsilon(&self, rho: f64) -> f64 {
         rho * self.area * self.inertia / (self.mass * self.mass * self.length)

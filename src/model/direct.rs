@@ -28,8 +28,8 @@ impl Direct {
             events: standard_events(stop_at_ground),
             sin_sign: initial_sin_sign(alpha, alpha_rate),
             y0: State6::from([alpha, alpha_rate, speed, gamma, 0.0, 0.0]),
-            moment_per_inertia: body.area * body.length / (2.0 * body.inertia),
-            force_per_mass: body.area / (2.0 * body.mass),
+            moment_per_inertia: body.q(1.0, 1.0),
+            force_per_mass: body.force_per_mass(),
             body,
         }
     }

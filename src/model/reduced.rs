@@ -51,9 +51,9 @@ impl Reduced {
             y0: State6::from([alpha, alpha_rate, q0, gamma, 0.0, 0.0]),
             q0,
             v0: speed,
-            eps_per_rho: body.area * body.inertia / (body.mass * body.mass * body.length),
-            speed2_per_q_over_rho: 2.0 * body.inertia / (body.area * body.length),
-            force_per_mass: body.area / (2.0 * body.mass),
+            eps_per_rho: body.epsilon(1.0),
+            speed2_per_q_over_rho: 1.0 / body.q(1.0, 1.0),
+            force_per_mass: body.force_per_mass(),
             body,
         }
     }
