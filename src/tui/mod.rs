@@ -1,11 +1,85 @@
-//! The terminal explorer (issue 3). Until it exists, prints the summary table.
+//! The terminal explorer: tune a falling body's parameters and watch it fall (issue 3).
+//!
+//! One event channel feeds the loop: keys and resizes from the input thread, results from
+//! the solver thread. The loop blocks on it, so an idle explorer uses no CPU; it wakes on a
+//! timer only while an animation plays.
+
+pub mod anim;
+pub mod app;
+pub mod event;
+mod files;
+pub mod keys;
+mod line_edit;
+pub mod render;
+mod terminal;
+pub mod variant;
+pub mod worker;
+
+#[cfg(test)]
+mod tests;
 
 use crate::cli::{CliError, TuiArgs};
+use app::App;
+use event::Event;
+use std::sync::Arc;
+use std::sync::mpsc::{self, Receiver, RecvTimeoutError};
+use std::time::{Duration, Instant};
+use worker::Worker;
+
+/// Animation frames, about 30 per second.
+const FRAME: Duration = Duration::from_millis(33);
 
 pub fn open(args: TuiArgs) -> Result<(), CliError> {
-    let _ = args.ascii;
-    crate::cli::run::run(crate::cli::run::RunArgs {
-        preset: args.preset,
-        ..Default::default()
-    })
+    // A bad preset is reported like any command's bad input, before the screen changes.
+    let inputs = tumble::preset::load(&args.preset)?;
+    let mut app = App::new(inputs, &args.preset, args.ascii);
+    let (events, inbox) = mpsc::channel();
+    let mut worker = Worker::spawn(Arc::new(tumble::sim::run), events.clone());
+    let mut session = terminal::Session::enter()
+        .map_err(|e| CliError::Usage(format!("cannot open the terminal: {e}")))?;
+    event::spawn_input_thread(events);
+    run_loop(&mut session.terminal, &mut app, &inbox, &mut worker)
+        .map_err(|e| CliError::Usage(format!("terminal error: {e}")))
+}
+
+fn run_loop(
+    terminal: &mut terminal::Term,
+    app: &mut App,
+    inbox: &Receiver<Event>,
+    worker: &mut Worker,
+) -> std::io::Result<()> {
+    let mut last_tick = Instant::now();
+    while !app.quit {
+        if let Some(job) = app.take_job() {
+            worker.submit(job);
+        }
+        terminal.draw(|frame| render::draw(frame, app))?;
+        let playing = app.anim.is_some_and(|a| a.playing);
+        let event = if playing {
+            match inbox.recv_timeout(FRAME) {
+                Ok(e) => Some(e),
+                Err(RecvTimeoutError::Timeout) => None,
+                Err(RecvTimeoutError::Disconnected) => break,
+            }
+        } else {
+            match inbox.recv() {
+                Ok(e) => Some(e),
+                Err(_) => break,
+            }
+        };
+        let now = Instant::now();
+        if let Some(anim) = &mut app.anim {
+            let run = app.shown.as_ref().and_then(app::Shown::primary);
+            anim.tick(now - last_tick, run);
+        }
+        last_tick = now;
+        match event {
+            Some(Event::Key(key)) => keys::handle(app, key),
+            Some(Event::Solved(solved)) => {
+                app.accept(solved);
+            }
+            Some(Event::Resize) | None => {}
+        }
+    }
+    Ok(())
 }

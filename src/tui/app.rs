@@ -1,0 +1,305 @@
+//! The explorer's whole state and the changes to it that are not about a particular key.
+//! Rendering reads this and nothing else.
+
+use super::anim::Anim;
+use super::line_edit::LineEdit;
+use super::variant::{Overlay, Variant};
+use super::worker::{Job, Solved};
+use std::path::PathBuf;
+use std::time::Duration;
+use tumble::model::{Inputs, ModelKind, Root};
+use tumble::preset::fields::{self, Field, Kind, Section};
+use tumble::preset::{InputError, validate};
+use tumble::sim::Run;
+
+/// How many changes `u` can take back.
+const UNDO_DEPTH: usize = 200;
+
+pub const SECTIONS: [Section; 3] = [Section::Rocket, Section::Initial, Section::Run];
+
+pub fn section_title(s: Section) -> &'static str {
+    match s {
+        Section::Rocket => "Rocket",
+        Section::Initial => "Initial conditions",
+        Section::Run => "Run settings",
+    }
+}
+
+pub fn pane_fields(s: Section) -> impl Iterator<Item = &'static Field> {
+    fields::FIELDS.iter().filter(move |f| f.section == s)
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum Mode {
+    Normal,
+    Help,
+    Edit {
+        key: &'static str,
+        line: LineEdit,
+    },
+    Presets {
+        items: Vec<String>,
+        selected: usize,
+    },
+    SaveAs(LineEdit),
+    ExportAs(LineEdit),
+    /// Waiting for y/n before replacing an existing file.
+    Overwrite {
+        path: PathBuf,
+        contents: String,
+    },
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Status {
+    pub text: String,
+    pub error: bool,
+}
+
+/// The last good result: what the charts draw.
+#[derive(Debug, Clone)]
+pub struct Shown {
+    pub overlay: Overlay,
+    pub runs: Vec<(Variant, Run)>,
+    pub elapsed: Duration,
+}
+
+impl Shown {
+    pub fn primary(&self) -> Option<&Run> {
+        self.runs.first().map(|(_, r)| r)
+    }
+}
+
+pub struct App {
+    pub inputs: Inputs,
+    /// The preset name or path the inputs came from.
+    pub source: String,
+    undo: Vec<Inputs>,
+    pub pane: usize,
+    pub cursor: [usize; 3],
+    pub mode: Mode,
+    pub overlay: Overlay,
+    pub generation: u64,
+    pub solving: bool,
+    pub shown: Option<Shown>,
+    /// Why the newest run failed; the charts then dim the last good curves.
+    pub failure: Option<String>,
+    pub status: Option<Status>,
+    pub anim: Option<Anim>,
+    pub ascii: bool,
+    pub quit: bool,
+    job: Option<Job>,
+}
+
+impl App {
+    pub fn new(inputs: Inputs, source: &str, ascii: bool) -> Self {
+        let mut app = Self {
+            inputs,
+            source: source.to_string(),
+            undo: Vec::new(),
+            pane: 0,
+            cursor: [0; 3],
+            mode: Mode::Normal,
+            overlay: Overlay::Single,
+            generation: 0,
+            solving: false,
+            shown: None,
+            failure: None,
+            status: None,
+            anim: None,
+            ascii,
+            quit: false,
+            job: None,
+        };
+        app.request_solve();
+        app
+    }
+
+    pub fn section(&self) -> Section {
+        SECTIONS[self.pane]
+    }
+
+    pub fn selected_field(&self) -> &'static Field {
+        pane_fields(self.section())
+            .nth(self.cursor[self.pane])
+            .expect("the cursor stays inside its pane")
+    }
+
+    pub fn move_cursor(&mut self, delta: isize) {
+        let n = pane_fields(self.section()).count() as isize;
+        let c = &mut self.cursor[self.pane];
+        *c = (*c as isize + delta).rem_euclid(n) as usize;
+    }
+
+    pub fn next_pane(&mut self, delta: isize) {
+        self.pane = (self.pane as isize + delta).rem_euclid(SECTIONS.len() as isize) as usize;
+    }
+
+    pub fn say(&mut self, text: impl Into<String>) {
+        self.status = Some(Status {
+            text: text.into(),
+            error: false,
+        });
+    }
+
+    pub fn complain(&mut self, text: impl Into<String>) {
+        self.status = Some(Status {
+            text: text.into(),
+            error: true,
+        });
+    }
+
+    /// Sets one key from typed text, or refuses it with the rule it broke.
+    pub fn set_field(&mut self, key: &str, text: &str) -> Result<(), InputError> {
+        let mut candidate = self.inputs.clone();
+        fields::set(&mut candidate, key, text)?;
+        validate(&candidate)?;
+        let shown = fields::display(&candidate, key).unwrap_or_default();
+        self.replace_inputs(candidate);
+        self.say(format!("{key} = {shown}"));
+        Ok(())
+    }
+
+    /// Tries `text` for `key`; a refusal keeps the old value and says why.
+    pub fn commit(&mut self, key: &str, text: &str) {
+        if let Err(e) = self.set_field(key, text) {
+            let old = fields::display(&self.inputs, key).unwrap_or_default();
+            self.complain(format!("refused {e} (kept {old})"));
+        }
+    }
+
+    /// `+`/`-` on the selected field: a step for numbers, the next choice, a flag flipped.
+    pub fn nudge(&mut self, dir: i32, times: i32) {
+        let field = self.selected_field();
+        let text = match field.kind {
+            Kind::Number { .. } | Kind::OptionalNumber { .. } => {
+                let Some(v) = fields::number(&self.inputs, field.key).or(self.derived(field))
+                else {
+                    return self.complain(format!("{}: type a value first (Enter)", field.key));
+                };
+                fields::format_number(fields::nudge(field, v, dir as f64, times))
+            }
+            Kind::Choice(choices) => {
+                let now = fields::display(&self.inputs, field.key).unwrap_or_default();
+                let i = choices.iter().position(|c| *c == now).unwrap_or(0) as i32;
+                choices[(i + dir * times).rem_euclid(choices.len() as i32) as usize].to_string()
+            }
+            Kind::Flag => (!matches!(
+                fields::display(&self.inputs, field.key).as_deref(),
+                Some("true")
+            ))
+            .to_string(),
+            Kind::Text => return self.complain(format!("{}: press Enter to edit text", field.key)),
+        };
+        self.commit(field.key, &text);
+    }
+
+    /// The value an unset optional number stands for (only the inertia has one).
+    pub fn derived(&self, field: &Field) -> Option<f64> {
+        (field.key == "rocket.inertia_kg_m2").then(|| self.inputs.rocket.inertia())
+    }
+
+    pub fn undo(&mut self) {
+        match self.undo.pop() {
+            Some(previous) => {
+                self.inputs = previous;
+                self.request_solve();
+                self.say("undone");
+            }
+            None => self.complain("nothing to undo"),
+        }
+    }
+
+    /// Every change of inputs goes through here, so each can be undone and is solved.
+    pub fn replace_inputs(&mut self, inputs: Inputs) {
+        if inputs == self.inputs {
+            return;
+        }
+        let old = std::mem::replace(&mut self.inputs, inputs);
+        self.undo.push(old);
+        if self.undo.len() > UNDO_DEPTH {
+            self.undo.remove(0);
+        }
+        self.request_solve();
+    }
+
+    pub fn switch_root(&mut self) {
+        let mut next = self.inputs.clone();
+        next.run.root = match next.run.root {
+            Root::Plus => Root::Minus,
+            Root::Minus => Root::Plus,
+        };
+        self.replace_inputs(next);
+        self.say(format!(
+            "root {}",
+            fields::display(&self.inputs, "run.root").unwrap_or_default()
+        ));
+    }
+
+    pub fn cycle_model(&mut self) {
+        let mut next = self.inputs.clone();
+        next.run.model = match next.run.model {
+            ModelKind::Reduced => ModelKind::Direct,
+            ModelKind::Direct => ModelKind::Reduced,
+        };
+        self.replace_inputs(next);
+        self.say(format!(
+            "model {}",
+            fields::display(&self.inputs, "run.model").unwrap_or_default()
+        ));
+    }
+
+    pub fn toggle_overlay(&mut self, which: Overlay) {
+        self.overlay = self.overlay.toggled(which);
+        self.request_solve();
+    }
+
+    pub fn request_solve(&mut self) {
+        self.generation += 1;
+        self.solving = true;
+        self.job = Some(Job {
+            generation: self.generation,
+            runs: self.overlay.runs(&self.inputs),
+        });
+    }
+
+    /// The newest job not yet handed to the worker.
+    pub fn take_job(&mut self) -> Option<Job> {
+        self.job.take()
+    }
+
+    /// Takes a finished job; returns false and changes nothing if a newer one was asked for.
+    pub fn accept(&mut self, solved: Solved) -> bool {
+        if solved.generation != self.generation {
+            return false;
+        }
+        self.solving = false;
+        let failures: Vec<String> = solved
+            .outcomes
+            .iter()
+            .filter_map(|(v, r)| r.as_ref().err().map(|e| (v, e)))
+            .map(|(v, e)| match self.overlay {
+                Overlay::Single => e.clone(),
+                o => format!("{}: {e}", o.label(*v)),
+            })
+            .collect();
+        if !failures.is_empty() {
+            self.failure = Some(failures.join("; "));
+            return true;
+        }
+        self.failure = None;
+        self.shown = Some(Shown {
+            overlay: self.overlay,
+            runs: solved
+                .outcomes
+                .into_iter()
+                .filter_map(|(v, r)| r.ok().map(|r| (v, r)))
+                .collect(),
+            elapsed: solved.elapsed,
+        });
+        if let Some(anim) = &mut self.anim {
+            anim.clamp(self.shown.as_ref().and_then(Shown::primary));
+        }
+        true
+    }
+}

@@ -1,0 +1,117 @@
+//! The help overlay: every key, and what the numbers mean.
+
+use super::look::Look;
+use ratatui::Frame;
+use ratatui::layout::{Constraint, Layout, Rect};
+use ratatui::style::{Color, Style};
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Block, Clear, Paragraph, Wrap};
+
+/// (keys, what they do); an entry with no keys is a heading.
+pub const KEYS: &[(&str, &str)] = &[
+    ("", "Parameters"),
+    ("↑ ↓  j k", "move between fields"),
+    ("Tab S-Tab", "next / previous pane"),
+    ("Enter", "edit; Enter commits, Esc cancels"),
+    ("+ -", "nudge by a step; choices cycle"),
+    ("PgUp PgDn", "ten steps (also Shift, _)"),
+    ("u", "undo the last change"),
+    ("", "Runs"),
+    ("r", "root of α‴: plus / minus"),
+    ("m", "model: reduced / direct"),
+    ("b", "overlay both roots (minus *)"),
+    ("c", "overlay both models"),
+    ("", "Files"),
+    ("p", "open a preset (also ./presets)"),
+    ("s", "save parameters as a preset"),
+    ("e", "export the time series as CSV"),
+    ("", "Animation"),
+    ("Space", "play / pause the fall"),
+    ("[ ]", "slower / faster"),
+    ("← →", "scrub (Shift: 10 s)"),
+    ("Esc", "stop the animation"),
+    ("", "Other"),
+    ("?", "this help"),
+    ("q  Ctrl-C", "quit"),
+];
+
+pub const NOTES: &[&str] = &[
+    "Inertia: the default I = mR²/2 is the source's choice (a cylinder's roll inertia). For a \
+     realistic pitch inertia set rocket.inertia_kg_m2, e.g. m(R²/4 + l²/12) ≈ 1.67e8 kg·m² \
+     for Ariane 5: oscillations become about 7.6× slower.",
+    "V is the speed in the free-falling frame (MODEL.md §4), not the ground speed; the \
+     summary's impact speed is the world speed.",
+];
+
+fn key_lines(look: Look, keys: &[(&str, &str)]) -> Vec<Line<'static>> {
+    let width = keys
+        .iter()
+        .map(|(k, _)| look.t(k).chars().count())
+        .max()
+        .unwrap_or(0)
+        + 2;
+    keys.iter()
+        .map(|(k, what)| {
+            if k.is_empty() {
+                return Line::from(Span::styled(what.to_string(), look.title().fg(Color::Cyan)));
+            }
+            let k = look.t(k);
+            let pad = width.saturating_sub(k.chars().count());
+            Line::from(vec![
+                Span::styled(
+                    format!(" {k}{}", " ".repeat(pad)),
+                    Style::default().fg(Color::Yellow),
+                ),
+                Span::raw(look.t(what).into_owned()),
+            ])
+        })
+        .collect()
+}
+
+pub fn render(frame: &mut Frame, area: Rect, look: Look) {
+    let width = area.width.saturating_sub(2).min(96);
+    let two_columns = width >= 72;
+    let split = KEYS
+        .iter()
+        .position(|(k, w)| k.is_empty() && *w == "Files")
+        .unwrap_or(0);
+    let columns: Vec<&[(&str, &str)]> = if two_columns {
+        vec![&KEYS[..split], &KEYS[split..]]
+    } else {
+        vec![KEYS]
+    };
+    let key_rows = columns.iter().map(|c| c.len()).max().unwrap_or(0) as u16;
+    let notes: Vec<Line> = NOTES
+        .iter()
+        .map(|n| Line::from(look.t(n).into_owned()))
+        .collect();
+    let note_rows = NOTES
+        .iter()
+        .map(|n| (look.t(n).chars().count() as u16).div_ceil(width.saturating_sub(2).max(1)))
+        .sum::<u16>();
+    let height = (key_rows + note_rows + 3).min(area.height);
+    let popup = Rect {
+        x: area.x + (area.width - width) / 2,
+        y: area.y + (area.height - height) / 2,
+        width,
+        height,
+    };
+    frame.render_widget(Clear, popup);
+    let block = Block::bordered()
+        .border_style(Style::default().fg(Color::Cyan))
+        .title(Span::styled(" Help · Esc closes ", look.title()));
+    let inner = block.inner(popup);
+    frame.render_widget(block, popup);
+    let [keys_area, _, notes_area] = Layout::vertical([
+        Constraint::Length(key_rows),
+        Constraint::Length(1),
+        Constraint::Fill(1),
+    ])
+    .areas(inner);
+    let column_areas =
+        Layout::horizontal(vec![Constraint::Fill(1); columns.len()]).split(keys_area);
+    for (keys, rect) in columns.iter().zip(column_areas.iter()) {
+        frame.render_widget(Paragraph::new(key_lines(look, keys)), *rect);
+    }
+    frame.render_widget(Paragraph::new(notes).wrap(Wrap { trim: true }), notes_area);
+}

@@ -1,0 +1,62 @@
+//! Drawing: a pure function of the app state, one function per pane.
+
+mod bars;
+mod charts;
+mod help;
+mod layout;
+pub mod look;
+mod params;
+mod plot;
+mod popup;
+mod summary;
+
+use crate::tui::app::{App, Mode};
+use layout::{MIN_HEIGHT, MIN_WIDTH};
+use look::Look;
+use ratatui::Frame;
+use ratatui::layout::Rect;
+use ratatui::style::{Color, Style};
+use ratatui::widgets::{Paragraph, Wrap};
+
+pub fn draw(frame: &mut Frame, app: &App) {
+    let look = Look { ascii: app.ascii };
+    let area = frame.area();
+    if !layout::fits(area) {
+        too_small(frame, area, look);
+    } else {
+        let areas = layout::areas(
+            area,
+            app,
+            summary::wanted_lines(app),
+            summary::wanted_columns(app),
+        );
+        bars::title(frame, areas.title, app, look);
+        for (pane, rect) in areas.params.iter().enumerate() {
+            params::render(frame, *rect, app, look, pane);
+        }
+        summary::render(frame, areas.summary, app, look);
+        charts::trajectory(frame, areas.trajectory, app, look);
+        charts::alpha(frame, areas.alpha, app, look);
+        charts::speed(frame, areas.speed, app, look);
+        bars::status(frame, areas.status, app, look);
+        match &app.mode {
+            Mode::Help => help::render(frame, area, look),
+            Mode::Normal | Mode::Edit { .. } => {}
+            other => popup::render(frame, area, other, look),
+        }
+    }
+    look.finish(frame.buffer_mut());
+}
+
+fn too_small(frame: &mut Frame, area: Rect, look: Look) {
+    let text = format!(
+        "The window is {}×{}; tumble needs at least {MIN_WIDTH}×{MIN_HEIGHT}. Enlarge it, or press q to quit.",
+        area.width, area.height
+    );
+    frame.render_widget(
+        Paragraph::new(look.t(&text).into_owned())
+            .style(Style::default().fg(Color::Yellow))
+            .wrap(Wrap { trim: true }),
+        area,
+    );
+}

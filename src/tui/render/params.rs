@@ -1,0 +1,146 @@
+//! The three parameter panes: rocket, initial conditions, run settings.
+
+use super::look::Look;
+use crate::tui::app::{App, Mode, SECTIONS, pane_fields, section_title};
+use crate::tui::line_edit::LineEdit;
+use ratatui::Frame;
+use ratatui::layout::Rect;
+use ratatui::style::{Color, Modifier, Style};
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Block, Paragraph};
+use tumble::preset::fields::{self, Field, Kind};
+
+/// Wide enough for the longest label (`angle of attack α₀`).
+const LABEL_WIDTH: usize = 19;
+
+pub fn render(frame: &mut Frame, area: Rect, app: &App, look: Look, pane: usize) {
+    let section = SECTIONS[pane];
+    let focused = app.pane == pane;
+    let count = pane_fields(section).count();
+    if area.height < 3 {
+        let line = Line::from(vec![
+            Span::raw(look.t("▸ ").into_owned()),
+            Span::styled(section_title(section), look.title()),
+            Span::styled(format!(" ({count} fields, Tab)"), look.dim()),
+        ]);
+        frame.render_widget(Paragraph::new(line), area);
+        return;
+    }
+    let border = if focused {
+        Style::default().fg(Color::Cyan)
+    } else {
+        look.dim()
+    };
+    let block = Block::bordered().border_style(border).title(Span::styled(
+        format!(" {} ", section_title(section)),
+        look.title(),
+    ));
+    let inner = block.inner(area);
+    frame.render_widget(block, area);
+    let visible = inner.height as usize;
+    let cursor = app.cursor[pane];
+    // Scroll just enough to keep the selected field in view.
+    let offset = (cursor + 1).saturating_sub(visible);
+    let label_width = (inner.width as usize * 11 / 20).clamp(8, LABEL_WIDTH);
+    let lines: Vec<Line> = pane_fields(section)
+        .enumerate()
+        .skip(offset)
+        .take(visible)
+        .map(|(i, field)| {
+            let selected = focused && i == cursor;
+            let editing = match &app.mode {
+                Mode::Edit { key, line } if selected && *key == field.key => Some(line),
+                _ => None,
+            };
+            row(app, look, field, label_width, selected, editing)
+        })
+        .collect();
+    frame.render_widget(Paragraph::new(lines), inner);
+}
+
+fn row<'a>(
+    app: &App,
+    look: Look,
+    field: &Field,
+    label_width: usize,
+    selected: bool,
+    editing: Option<&LineEdit>,
+) -> Line<'a> {
+    let label = fit(&look.t(field.label), label_width);
+    let mut spans = vec![Span::raw(format!("{label:<label_width$} "))];
+    match editing {
+        Some(line) => spans.extend(edit_spans(line)),
+        None => {
+            spans.push(Span::raw(value_text(app, field)));
+            if !field.unit.is_empty() {
+                spans.push(Span::styled(format!(" {}", look.t(field.unit)), look.dim()));
+            }
+        }
+    }
+    let line = Line::from(spans);
+    if selected && editing.is_none() {
+        line.style(Style::default().add_modifier(Modifier::REVERSED))
+    } else {
+        line
+    }
+}
+
+/// The value as the pane shows it: compact numbers, and what an unset option stands for.
+pub fn value_text(app: &App, field: &Field) -> String {
+    match field.kind {
+        Kind::Number { .. } | Kind::OptionalNumber { .. } => {
+            match fields::number(&app.inputs, field.key) {
+                Some(v) => compact(v),
+                None => match app.derived(field) {
+                    Some(v) => format!("auto {}", compact(v)),
+                    None => "default".into(),
+                },
+            }
+        }
+        _ => fields::display(&app.inputs, field.key).unwrap_or_default(),
+    }
+}
+
+/// At most about ten characters: `1e-8` rather than `0.00000001`, `2.843e6` for millions.
+pub fn compact(v: f64) -> String {
+    let plain = format!("{v}");
+    if v != 0.0 && (v.abs() < 1e-3 || v.abs() >= 1e6 || plain.len() > 10) {
+        let e = format!("{v:.3e}");
+        // Trailing zeros of the mantissa say nothing: `1e-8`, not `1.000e-8`.
+        match e.split_once('e') {
+            Some((m, x)) if m.contains('.') => {
+                format!("{}e{x}", m.trim_end_matches('0').trim_end_matches('.'))
+            }
+            _ => e,
+        }
+    } else {
+        plain
+    }
+}
+
+fn fit(text: &str, width: usize) -> String {
+    if text.chars().count() <= width {
+        text.to_string()
+    } else {
+        text.chars()
+            .take(width.saturating_sub(1))
+            .chain(['~'])
+            .collect()
+    }
+}
+
+fn edit_spans<'a>(line: &LineEdit) -> Vec<Span<'a>> {
+    let chars: Vec<char> = line.text().chars().collect();
+    let at = line.cursor();
+    let before: String = chars[..at].iter().collect();
+    let under: String = chars.get(at).map_or(" ".into(), |c| c.to_string());
+    let after: String = chars
+        .get(at + 1..)
+        .map_or(String::new(), |s| s.iter().collect());
+    let box_style = Style::default().fg(Color::Black).bg(Color::Yellow);
+    vec![
+        Span::styled(before, box_style),
+        Span::styled(under, box_style.add_modifier(Modifier::REVERSED)),
+        Span::styled(after, box_style),
+    ]
+}

@@ -1,0 +1,110 @@
+//! A chart from plain series: bounds, labelled axes and legend, shared by the three charts.
+
+use super::look::Look;
+use ratatui::Frame;
+use ratatui::layout::Rect;
+use ratatui::style::Style;
+use ratatui::symbols::Marker;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Axis, Block, Chart, Dataset, GraphType};
+
+pub struct Series {
+    pub points: Vec<(f64, f64)>,
+    pub style: Style,
+    pub marker: Marker,
+    pub graph: GraphType,
+}
+
+impl Series {
+    pub fn line(points: Vec<(f64, f64)>, style: Style, marker: Marker) -> Self {
+        Self {
+            points,
+            style,
+            marker,
+            graph: GraphType::Line,
+        }
+    }
+
+    pub fn scatter(points: Vec<(f64, f64)>, style: Style, marker: Marker) -> Self {
+        Self {
+            graph: GraphType::Scatter,
+            ..Self::line(points, style, marker)
+        }
+    }
+}
+
+pub struct Axes<'a> {
+    pub title: &'a str,
+    pub x_title: &'a str,
+    pub y_title: &'a str,
+    pub x: [f64; 2],
+    pub y: [f64; 2],
+    /// Names and colours shown in the title: a legend inside the plot would hide curves.
+    pub legend: Vec<(String, Style)>,
+}
+
+pub fn draw(frame: &mut Frame, area: Rect, look: Look, axes: &Axes, series: &[Series]) {
+    let datasets: Vec<Dataset> = series
+        .iter()
+        .map(|s| {
+            Dataset::default()
+                .data(&s.points)
+                .style(s.style)
+                .marker(s.marker)
+                .graph_type(s.graph)
+        })
+        .collect();
+    // The name and unit take the middle label: an axis title would sit inside the plot
+    // and hide what is drawn there (the impact, at the trajectory's bottom right).
+    let axis = |title: &str, [lo, hi]: [f64; 2]| {
+        Axis::default().bounds([lo, hi]).labels([
+            Span::raw(tick(lo, hi - lo)),
+            Span::styled(look.t(title).into_owned(), look.dim()),
+            Span::raw(tick(hi, hi - lo)),
+        ])
+    };
+    let mut title = vec![Span::styled(
+        format!(" {} ", look.t(axes.title)),
+        look.title(),
+    )];
+    for (name, style) in &axes.legend {
+        title.push(Span::styled(format!("{} ", look.t(name)), *style));
+    }
+    let chart = Chart::new(datasets)
+        .block(Block::bordered().title(Line::from(title)))
+        .x_axis(axis(axes.x_title, axes.x))
+        .y_axis(axis(axes.y_title, axes.y))
+        .legend_position(None);
+    frame.render_widget(chart, area);
+}
+
+/// The smallest and largest of `values`, widened when they coincide.
+pub fn bounds(values: impl Iterator<Item = f64>, pad: f64) -> [f64; 2] {
+    let (lo, hi) = values
+        .filter(|v| v.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+            (lo.min(v), hi.max(v))
+        });
+    if !lo.is_finite() {
+        return [0.0, 1.0];
+    }
+    let span = hi - lo;
+    if span <= 1e-9 * lo.abs().max(1.0) {
+        return [lo - 1.0, hi + 1.0];
+    }
+    [lo - pad * span, hi + pad * span]
+}
+
+/// An axis label with as many decimals as the axis span needs.
+pub fn tick(v: f64, span: f64) -> String {
+    let v = if v.abs() < 1e-9 * span.abs() { 0.0 } else { v };
+    if v.abs() >= 1e5 {
+        format!("{v:.2e}")
+    } else if span >= 20.0 {
+        format!("{v:.0}")
+    } else if span >= 2.0 {
+        format!("{v:.1}")
+    } else {
+        format!("{v:.3}")
+    }
+}

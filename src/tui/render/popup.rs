@@ -1,0 +1,94 @@
+//! Small windows over the screen: the preset list, name prompts and the overwrite question.
+
+use super::look::Look;
+use crate::tui::app::Mode;
+use crate::tui::line_edit::LineEdit;
+use ratatui::Frame;
+use ratatui::layout::Rect;
+use ratatui::style::{Color, Modifier, Style};
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Block, Clear, Paragraph, Wrap};
+
+pub fn render(frame: &mut Frame, area: Rect, mode: &Mode, look: Look) {
+    let (title, lines) = match mode {
+        Mode::Presets { items, selected } => (
+            "Open a preset · Enter opens, Esc cancels",
+            preset_lines(items, *selected),
+        ),
+        Mode::SaveAs(line) => (
+            "Save preset · Enter saves, Esc cancels",
+            prompt_lines(
+                "Name or path (a bare name goes to ./presets/NAME.toml):",
+                line,
+            ),
+        ),
+        Mode::ExportAs(line) => (
+            "Export CSV · Enter writes, Esc cancels",
+            prompt_lines("File (the time series of the first run shown):", line),
+        ),
+        Mode::Overwrite { path, .. } => (
+            "File exists",
+            vec![
+                Line::from(format!("{} already exists.", path.display())),
+                Line::from(vec![
+                    Span::raw("Replace it? "),
+                    Span::styled("y", Style::default().fg(Color::Yellow)),
+                    Span::raw(" replaces, "),
+                    Span::styled("n", Style::default().fg(Color::Yellow)),
+                    Span::raw(" keeps it"),
+                ]),
+            ],
+        ),
+        _ => return,
+    };
+    let width = area.width.saturating_sub(4).min(64);
+    let height = (lines.len() as u16 + 2).min(area.height);
+    let popup = Rect {
+        x: area.x + (area.width - width) / 2,
+        y: area.y + (area.height - height) / 3,
+        width,
+        height,
+    };
+    frame.render_widget(Clear, popup);
+    let block = Block::bordered()
+        .border_style(Style::default().fg(Color::Yellow))
+        .title(Span::styled(format!(" {title} "), look.title()));
+    frame.render_widget(
+        Paragraph::new(lines)
+            .block(block)
+            .wrap(Wrap { trim: false }),
+        popup,
+    );
+}
+
+fn preset_lines(items: &[String], selected: usize) -> Vec<Line<'static>> {
+    items
+        .iter()
+        .enumerate()
+        .map(|(i, name)| {
+            let line = Line::from(format!(" {name}"));
+            if i == selected {
+                line.style(Style::default().add_modifier(Modifier::REVERSED))
+            } else {
+                line
+            }
+        })
+        .collect()
+}
+
+fn prompt_lines(question: &str, line: &LineEdit) -> Vec<Line<'static>> {
+    let text = line.text();
+    let at = line.cursor();
+    let before: String = text.chars().take(at).collect();
+    let under: String = text.chars().nth(at).map_or(" ".into(), |c| c.to_string());
+    let after: String = text.chars().skip(at + 1).collect();
+    vec![
+        Line::from(question.to_string()),
+        Line::from(vec![
+            Span::raw("> "),
+            Span::raw(before),
+            Span::styled(under, Style::default().add_modifier(Modifier::REVERSED)),
+            Span::raw(after),
+        ]),
+    ]
+}

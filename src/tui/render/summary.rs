@@ -1,0 +1,174 @@
+//! The summary pane: fall mode and its metrics, impact, solver cost, one column per run.
+
+use super::look::Look;
+use crate::tui::app::App;
+use ratatui::Frame;
+use ratatui::layout::{Constraint, Layout, Rect};
+use ratatui::style::{Color, Modifier, Style};
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Block, Paragraph, Row, Table, Wrap};
+use std::time::Duration;
+use tumble::sim::Run;
+use tumble::sim::summary::Impact;
+
+/// Most important first: a short pane shows the top rows. Units go in the labels so that
+/// two runs fit side by side.
+const LABELS: [&str; 13] = [
+    "fall mode",
+    "impact t (s)",
+    "impact X (m)",
+    "period (s)",
+    "centre±ampl (°)",
+    "α̇ range (rad/s)",
+    "max |α̈| (rad/s²)",
+    "impact V (m/s)",
+    "impact γ (°)",
+    "steps (rejected)",
+    "RHS evaluations",
+    "small-angle case",
+    "ε̄ (MODEL §6)",
+];
+const LABEL_WIDTH: u16 = 18;
+/// Room for the widest value (`0.014…0.119`, `FRM->OM 123s`).
+const VALUE_WIDTH: u16 = 12;
+const FAILURE_LINES: u16 = 2;
+
+/// Lines the pane would like inside its border.
+pub fn wanted_lines(app: &App) -> u16 {
+    let header = app.shown.as_ref().is_some_and(|s| s.runs.len() > 1) as u16;
+    let failure = if app.failure.is_some() {
+        FAILURE_LINES
+    } else {
+        0
+    };
+    LABELS.len() as u16 + header + failure
+}
+
+/// Columns the pane would like inside its border: labels plus one column per run.
+pub fn wanted_columns(app: &App) -> u16 {
+    let runs = app.shown.as_ref().map_or(1, |s| s.runs.len().max(1)) as u16;
+    LABEL_WIDTH + runs * (VALUE_WIDTH + 1)
+}
+
+fn opt(v: Option<f64>, digits: usize) -> String {
+    v.map_or_else(|| "–".into(), |v| format!("{v:.digits$}"))
+}
+
+fn values(run: &Run) -> [String; LABELS.len()] {
+    let s = &run.summary;
+    let m = &s.mode;
+    let mode = match m.transition_time_s {
+        Some(t) => format!("{} {t:.0}s", m.kind.label()),
+        None => m.kind.label().to_string(),
+    };
+    let oscillating = m.kind.ends_oscillating();
+    let impact = |f: fn(&Impact) -> String| s.impact.as_ref().map_or("–".into(), f);
+    [
+        mode,
+        s.impact
+            .as_ref()
+            .map_or("none in run".into(), |i| format!("{:.2}", i.time_s)),
+        impact(|i| format!("{:.0}", i.x_m)),
+        if oscillating {
+            opt(m.period_s, 1)
+        } else {
+            "–".into()
+        },
+        match (oscillating, m.centre_deg, m.amplitude_deg) {
+            (true, Some(c), Some(a)) => format!("{c:.1}±{a:.1}"),
+            _ => "–".into(),
+        },
+        match (m.alpha_rate_min_rad_s, m.alpha_rate_max_rad_s) {
+            (Some(lo), Some(hi)) => format!("{lo:.3}…{hi:.3}"),
+            _ => "–".into(),
+        },
+        format!("{:.4}", s.alpha_acc_max_rad_s2),
+        impact(|i| format!("{:.1}", i.speed_m_s)),
+        impact(|i| format!("{:.1}", i.flight_path_deg)),
+        format!("{} ({})", s.stats.steps_accepted, s.stats.steps_rejected),
+        s.stats.rhs_evals.to_string(),
+        crate::cli::format::name(&s.analytic.case),
+        s.analytic
+            .epsilon_bar
+            .map_or_else(|| "∞".into(), |e| format!("{e:.2e}")),
+    ]
+}
+
+fn millis(d: Duration) -> String {
+    format!("{:.2} ms", d.as_secs_f64() * 1e3)
+}
+
+pub fn render(frame: &mut Frame, area: Rect, app: &App, look: Look) {
+    let title = match (&app.shown, app.solving) {
+        (_, true) => Span::styled(
+            format!(" Summary · {} ", look.t("⟳ solving…")),
+            Style::default()
+                .fg(Color::Yellow)
+                .add_modifier(Modifier::BOLD),
+        ),
+        (Some(shown), false) => Span::styled(
+            format!(" Summary · solved in {} ", millis(shown.elapsed)),
+            look.title(),
+        ),
+        (None, false) => Span::styled(" Summary ", look.title()),
+    };
+    let block = Block::bordered().title(title);
+    let inner = block.inner(area);
+    frame.render_widget(block, area);
+    let failure_height = if app.failure.is_some() {
+        FAILURE_LINES.min(inner.height)
+    } else {
+        0
+    };
+    let [failure_area, table_area] =
+        Layout::vertical([Constraint::Length(failure_height), Constraint::Fill(1)]).areas(inner);
+    if let Some(message) = &app.failure {
+        let text = Line::from(vec![
+            Span::styled(
+                look.t("✗ run failed: ").into_owned(),
+                Style::default().fg(Color::Red).add_modifier(Modifier::BOLD),
+            ),
+            Span::styled(
+                look.t(message).into_owned(),
+                Style::default().fg(Color::Red),
+            ),
+        ]);
+        frame.render_widget(Paragraph::new(text).wrap(Wrap { trim: true }), failure_area);
+    }
+    let Some(shown) = &app.shown else {
+        return;
+    };
+    let dim = app.failure.is_some();
+    let columns: Vec<[String; LABELS.len()]> = shown.runs.iter().map(|(_, r)| values(r)).collect();
+    let value_style = |i: usize| {
+        if dim {
+            look.dim()
+        } else if shown.runs.len() > 1 {
+            look.series(i)
+        } else {
+            Style::default()
+        }
+    };
+    let rows = LABELS.iter().enumerate().map(|(r, label)| {
+        let mut cells = vec![Span::styled(look.t(label).into_owned(), look.dim())];
+        for (i, col) in columns.iter().enumerate() {
+            cells.push(Span::styled(look.t(&col[r]).into_owned(), value_style(i)));
+        }
+        Row::new(cells)
+    });
+    let mut widths = vec![Constraint::Length(LABEL_WIDTH)];
+    widths.extend(columns.iter().map(|_| Constraint::Fill(1)));
+    let mut table = Table::new(rows, widths).column_spacing(1);
+    if shown.runs.len() > 1 {
+        let mut header = vec![Span::raw("")];
+        for (i, (variant, _)) in shown.runs.iter().enumerate() {
+            let name = shown.overlay.label(*variant);
+            header.push(Span::styled(
+                name,
+                value_style(i).add_modifier(Modifier::BOLD),
+            ));
+        }
+        table = table.header(Row::new(header));
+    }
+    frame.render_widget(table, table_area);
+}

@@ -1,0 +1,72 @@
+//! Which runs are on screen: the current settings alone, both roots of α‴, or both models.
+
+use tumble::model::{Inputs, ModelKind, Root};
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Overlay {
+    #[default]
+    Single,
+    Roots,
+    Models,
+}
+
+/// One run's settings that the overlays vary.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Variant {
+    pub model: ModelKind,
+    pub root: Root,
+}
+
+impl Overlay {
+    /// `b` and `c` each toggle their own overlay and replace the other.
+    pub fn toggled(self, other: Overlay) -> Overlay {
+        if self == other {
+            Overlay::Single
+        } else {
+            other
+        }
+    }
+
+    pub fn variants(self, inputs: &Inputs) -> Vec<Variant> {
+        let (model, root) = (inputs.run.model, inputs.run.root);
+        match self {
+            Overlay::Single => vec![Variant { model, root }],
+            Overlay::Roots => [Root::Plus, Root::Minus]
+                .map(|root| Variant { model, root })
+                .to_vec(),
+            Overlay::Models => [ModelKind::Reduced, ModelKind::Direct]
+                .map(|model| Variant { model, root })
+                .to_vec(),
+        }
+    }
+
+    /// Each variant's inputs: the current ones with the overlay's setting changed.
+    pub fn runs(self, inputs: &Inputs) -> Vec<(Variant, Inputs)> {
+        self.variants(inputs)
+            .into_iter()
+            .map(|v| {
+                let mut i = inputs.clone();
+                i.run.model = v.model;
+                i.run.root = v.root;
+                (v, i)
+            })
+            .collect()
+    }
+
+    /// How the legend and the summary name a variant; the minus root carries the source's `*`.
+    pub fn label(self, v: Variant) -> String {
+        let root = match v.root {
+            Root::Plus => "plus",
+            Root::Minus => "minus *",
+        };
+        let model = match v.model {
+            ModelKind::Reduced => "reduced",
+            ModelKind::Direct => "direct",
+        };
+        match self {
+            Overlay::Single => format!("{model}, {root}"),
+            Overlay::Roots => root.into(),
+            Overlay::Models => model.into(),
+        }
+    }
+}
