@@ -154,16 +154,21 @@ impl App {
         let mut candidate = self.inputs.clone();
         fields::set(&mut candidate, key, text)?;
         validate(&candidate)?;
-        let shown = fields::display(&candidate, key).unwrap_or_default();
         self.replace_inputs(candidate);
-        self.say(format!("{key} = {shown}"));
+        if let Ok(field) = fields::find(key) {
+            let shown = super::values::value_text(self, field);
+            self.say(format!("{key} = {shown}"));
+        }
         Ok(())
     }
 
     /// Tries `text` for `key`; a refusal keeps the old value and says why.
     pub fn commit(&mut self, key: &str, text: &str) {
         if let Err(e) = self.set_field(key, text) {
-            let old = fields::display(&self.inputs, key).unwrap_or_default();
+            let old = fields::find(key).map_or_else(
+                |_| String::new(),
+                |field| super::values::value_text(self, field),
+            );
             self.complain(format!("refused {e} (kept {old})"));
         }
     }
@@ -177,7 +182,8 @@ impl App {
                 else {
                     return self.complain(format!("{}: type a value first (Enter)", field.key));
                 };
-                fields::format_number(fields::nudge(field, v, dir as f64, times))
+                let next = fields::nudge(field, v, dir as f64, times);
+                fields::format_number(super::values::tidy(field, next))
             }
             Kind::Choice(choices) => {
                 let now = fields::display(&self.inputs, field.key).unwrap_or_default();

@@ -12,6 +12,7 @@ pub mod keys;
 mod line_edit;
 pub mod render;
 mod terminal;
+mod values;
 pub mod variant;
 pub mod worker;
 

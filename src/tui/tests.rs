@@ -1,1 +1,383 @@
+//! Whole screens on ratatui's TestBackend (insta) and the key handling of the explorer.
 
+use super::app::{App, Mode};
+use super::keys::handle;
+use super::variant::Overlay;
+use super::worker::{Solved, solve_job};
+use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
+use ratatui::Terminal;
+use ratatui::backend::TestBackend;
+use std::sync::atomic::AtomicBool;
+use std::time::Duration;
+
+/// A fixed solve time, so that snapshots do not depend on the machine.
+const SOLVE_TIME: Duration = Duration::from_micros(1234);
+
+fn app_on(preset: &str) -> App {
+    let inputs = tumble::preset::load(preset).unwrap();
+    App::new(inputs, preset, false)
+}
+
+/// Runs the pending job here, as the worker would, and hands the result to the app.
+fn finish_solve(app: &mut App) {
+    let job = app.take_job().expect("a job is pending");
+    let mut solved = solve_job(&job, &AtomicBool::new(false), &tumble::sim::run).unwrap();
+    solved.elapsed = SOLVE_TIME;
+    assert!(app.accept(solved));
+}
+
+fn solved(preset: &str) -> App {
+    let mut app = app_on(preset);
+    finish_solve(&mut app);
+    app
+}
+
+fn screen(app: &App, width: u16, height: u16) -> String {
+    let mut terminal = Terminal::new(TestBackend::new(width, height)).unwrap();
+    terminal
+        .draw(|frame| super::render::draw(frame, app))
+        .unwrap();
+    terminal.backend().to_string()
+}
+
+fn key(code: KeyCode) -> KeyEvent {
+    KeyEvent::new(code, KeyModifiers::NONE)
+}
+
+fn press(app: &mut App, keys: &str) {
+    for c in keys.chars() {
+        handle(app, key(KeyCode::Char(c)));
+    }
+}
+
+/// Selects a field by key, moving the way a user would.
+fn select(app: &mut App, field: &str) {
+    for _ in 0..3 {
+        for _ in 0..30 {
+            if app.selected_field().key == field {
+                return;
+            }
+            handle(app, key(KeyCode::Down));
+        }
+        handle(app, key(KeyCode::Tab));
+    }
+    panic!("no field {field}");
+}
+
+fn edit(app: &mut App, field: &str, text: &str) {
+    select(app, field);
+    handle(app, key(KeyCode::Enter));
+    handle(
+        app,
+        KeyEvent::new(KeyCode::Char('u'), KeyModifiers::CONTROL),
+    );
+    press(app, text);
+    handle(app, key(KeyCode::Enter));
+}
+
+#[test]
+fn screen_ariane5_frm() {
+    insta::assert_snapshot!(screen(&solved("ariane5-frm"), 120, 40));
+}
+
+#[test]
+fn screen_ariane5_om() {
+    insta::assert_snapshot!(screen(&solved("ariane5-om"), 120, 40));
+}
+
+#[test]
+fn screen_80x24() {
+    insta::assert_snapshot!(screen(&solved("ariane5-frm"), 80, 24));
+}
+
+#[test]
+fn screen_both_roots() {
+    let mut app = solved("ariane5-frm");
+    press(&mut app, "b");
+    finish_solve(&mut app);
+    insta::assert_snapshot!(screen(&app, 120, 40));
+}
+
+#[test]
+fn screen_help() {
+    let mut app = solved("ariane5-frm");
+    press(&mut app, "?");
+    insta::assert_snapshot!(screen(&app, 80, 24));
+}
+
+#[test]
+fn screen_refused_edit() {
+    let mut app = solved("ariane5-frm");
+    edit(&mut app, "run.rtol", "1");
+    insta::assert_snapshot!(screen(&app, 120, 40));
+}
+
+#[test]
+fn screen_tiny_window() {
+    insta::assert_snapshot!(screen(&solved("ariane5-frm"), 40, 10));
+}
+
+#[test]
+fn screen_failed_run_keeps_last_curves_dimmed() {
+    let mut app = solved("ariane5-frm");
+    press(&mut app, "+");
+    let job = app.take_job().unwrap();
+    app.accept(Solved {
+        generation: job.generation,
+        outcomes: vec![(
+            job.runs[0].0,
+            Err("the run diverged at t = 12.000 s".into()),
+        )],
+        elapsed: SOLVE_TIME,
+    });
+    insta::assert_snapshot!(screen(&app, 120, 40));
+}
+
+#[test]
+fn screen_ascii_is_plain_ascii() {
+    let mut app = solved("ariane5-frm");
+    app.ascii = true;
+    press(&mut app, "b");
+    finish_solve(&mut app);
+    let text = screen(&app, 100, 30);
+    let stray: Vec<char> = text.chars().filter(|c| !c.is_ascii()).collect();
+    assert!(stray.is_empty(), "non-ASCII {stray:?}");
+    insta::assert_snapshot!(text);
+}
+
+#[test]
+fn screen_animation_marks_the_body() {
+    let mut app = solved("ariane5-om");
+    for _ in 0..20 {
+        handle(&mut app, key(KeyCode::Right));
+    }
+    insta::assert_snapshot!(screen(&app, 120, 40));
+}
+
+#[test]
+fn enter_edits_and_enter_commits() {
+    let mut app = solved("ariane5-frm");
+    let before = app.generation;
+    edit(&mut app, "rocket.mass_kg", "5000");
+    assert_eq!(app.inputs.rocket.mass_kg, 5000.0);
+    assert_eq!(app.mode, Mode::Normal);
+    assert_eq!(app.generation, before + 1, "an edit asks for a new solve");
+    assert!(app.take_job().is_some());
+}
+
+#[test]
+fn an_invalid_value_is_refused_with_its_rule_and_the_old_value_stays() {
+    let mut app = solved("ariane5-frm");
+    let before = app.generation;
+    edit(&mut app, "rocket.radius_m", "-1");
+    assert_eq!(app.inputs.rocket.radius_m, 2.7);
+    assert_eq!(app.generation, before, "nothing to solve");
+    let status = app.status.clone().unwrap();
+    assert!(status.error);
+    assert!(status.text.contains("must be > 0"), "{}", status.text);
+    edit(&mut app, "run.output_step_s", "1e-5");
+    let status = app.status.clone().unwrap();
+    assert!(
+        status.text.contains("output points"),
+        "cross-key rule: {}",
+        status.text
+    );
+    assert_eq!(app.inputs.run.output_step_s, 1.0);
+}
+
+#[test]
+fn esc_cancels_an_edit() {
+    let mut app = solved("ariane5-frm");
+    select(&mut app, "initial.speed_m_s");
+    handle(&mut app, key(KeyCode::Enter));
+    press(&mut app, "99");
+    handle(&mut app, key(KeyCode::Esc));
+    assert_eq!(app.inputs.initial.speed_m_s, 150.0);
+    assert_eq!(app.mode, Mode::Normal);
+}
+
+#[test]
+fn undo_takes_back_changes_in_order() {
+    let mut app = solved("ariane5-frm");
+    edit(&mut app, "initial.alpha_deg", "10");
+    press(&mut app, "r");
+    press(&mut app, "u");
+    assert_eq!(app.inputs.run.root, tumble::model::Root::Plus);
+    assert_eq!(app.inputs.initial.alpha_deg, 10.0);
+    press(&mut app, "u");
+    assert_eq!(app.inputs.initial.alpha_deg, 85.0);
+    press(&mut app, "u");
+    assert!(app.status.unwrap().error, "nothing left to undo");
+}
+
+#[test]
+fn nudges_step_numbers_cycle_choices_and_flip_flags() {
+    let mut app = solved("ariane5-frm");
+    select(&mut app, "initial.alpha_deg");
+    press(&mut app, "+");
+    assert_eq!(app.inputs.initial.alpha_deg, 86.0);
+    handle(&mut app, key(KeyCode::PageDown));
+    assert_eq!(app.inputs.initial.alpha_deg, 76.0);
+    handle(
+        &mut app,
+        KeyEvent::new(KeyCode::Char('+'), KeyModifiers::SHIFT),
+    );
+    assert_eq!(app.inputs.initial.alpha_deg, 86.0);
+    press(&mut app, "_");
+    assert_eq!(app.inputs.initial.alpha_deg, 76.0);
+    select(&mut app, "rocket.mass_kg");
+    press(&mut app, "-");
+    assert!((app.inputs.rocket.mass_kg - 780_000.0 / 1.1).abs() < 1e-6);
+    select(&mut app, "rocket.inertia_kg_m2");
+    press(&mut app, "+");
+    let expected = 0.5 * app.inputs.rocket.mass_kg * 2.7 * 2.7 * 1.2;
+    assert!((app.inputs.rocket.inertia_kg_m2.unwrap() / expected - 1.0).abs() < 1e-12);
+    select(&mut app, "run.solver");
+    press(&mut app, "+");
+    assert_eq!(
+        app.inputs.run.solver,
+        tumble::model::SolverKind::Rosenbrock23
+    );
+    select(&mut app, "run.stop_at_ground");
+    press(&mut app, "-");
+    assert!(app.inputs.run.stop_at_ground);
+}
+
+#[test]
+fn a_nudge_past_a_rule_is_refused() {
+    let mut app = solved("ariane5-frm");
+    select(&mut app, "rocket.friction_drag");
+    for _ in 0..5 {
+        press(&mut app, "-");
+    }
+    assert_eq!(
+        app.inputs.rocket.friction_drag, 0.0,
+        "steps land on 0 exactly"
+    );
+    press(&mut app, "-");
+    assert!(app.status.clone().unwrap().error);
+    assert!(app.inputs.rocket.friction_drag >= 0.0);
+}
+
+#[test]
+fn a_stale_result_is_dropped() {
+    let mut app = app_on("ariane5-frm");
+    let first = app.take_job().unwrap();
+    press(&mut app, "m");
+    let old = solve_job(&first, &AtomicBool::new(false), &tumble::sim::run).unwrap();
+    assert!(!app.accept(old), "generation 1 was superseded");
+    assert!(app.shown.is_none());
+    assert!(app.solving, "still waiting for the newest job");
+    finish_solve(&mut app);
+    assert!(!app.solving);
+}
+
+#[test]
+fn overlays_ask_for_both_variants_and_toggle_off() {
+    let mut app = solved("ariane5-frm");
+    press(&mut app, "b");
+    assert_eq!(app.take_job().unwrap().runs.len(), 2);
+    press(&mut app, "c");
+    assert_eq!(app.overlay, Overlay::Models);
+    press(&mut app, "c");
+    assert_eq!(app.overlay, Overlay::Single);
+}
+
+#[test]
+fn q_and_ctrl_c_quit_from_any_mode() {
+    let mut app = solved("ariane5-frm");
+    press(&mut app, "q");
+    assert!(app.quit);
+    let mut app = solved("ariane5-frm");
+    handle(&mut app, key(KeyCode::Enter));
+    handle(
+        &mut app,
+        KeyEvent::new(KeyCode::Char('c'), KeyModifiers::CONTROL),
+    );
+    assert!(app.quit);
+}
+
+#[test]
+fn save_writes_a_preset_that_loads_back_and_asks_before_overwriting() {
+    let dir = std::env::temp_dir().join(format!("tumble-tui-save-{}", std::process::id()));
+    let path = dir.join("mine.toml");
+    let mut app = solved("ariane5-frm");
+    edit(&mut app, "initial.alpha_deg", "12");
+    let save = |app: &mut App| {
+        press(app, "s");
+        handle(
+            app,
+            KeyEvent::new(KeyCode::Char('u'), KeyModifiers::CONTROL),
+        );
+        press(app, &path.display().to_string());
+        handle(app, key(KeyCode::Enter));
+    };
+    save(&mut app);
+    let loaded = tumble::preset::load(&path.display().to_string()).unwrap();
+    assert_eq!(loaded.initial.alpha_deg, 12.0);
+    assert_eq!(loaded.name, "mine");
+    edit(&mut app, "initial.alpha_deg", "13");
+    save(&mut app);
+    assert!(matches!(app.mode, Mode::Overwrite { .. }));
+    press(&mut app, "n");
+    assert_eq!(
+        tumble::preset::load(&path.display().to_string())
+            .unwrap()
+            .initial
+            .alpha_deg,
+        12.0
+    );
+    save(&mut app);
+    press(&mut app, "y");
+    assert_eq!(
+        tumble::preset::load(&path.display().to_string())
+            .unwrap()
+            .initial
+            .alpha_deg,
+        13.0
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn export_writes_the_time_series_as_csv() {
+    let dir = std::env::temp_dir().join(format!("tumble-tui-export-{}", std::process::id()));
+    let path = dir.join("series.csv");
+    let mut app = solved("ariane5-om");
+    press(&mut app, "e");
+    handle(
+        &mut app,
+        KeyEvent::new(KeyCode::Char('u'), KeyModifiers::CONTROL),
+    );
+    press(&mut app, &path.display().to_string());
+    handle(&mut app, key(KeyCode::Enter));
+    let csv = std::fs::read_to_string(&path).unwrap();
+    std::fs::remove_dir_all(&dir).unwrap();
+    assert!(csv.starts_with(crate::cli::format::CSV_HEADER));
+    let rows = app.shown.as_ref().unwrap().primary().unwrap().samples.len();
+    assert_eq!(csv.lines().count(), rows + 1);
+}
+
+#[test]
+fn the_preset_list_opens_the_chosen_preset() {
+    let mut app = solved("ariane5-frm");
+    press(&mut app, "p");
+    handle(&mut app, key(KeyCode::Down));
+    handle(&mut app, key(KeyCode::Enter));
+    assert_eq!(app.source, "ariane5-om");
+    assert_eq!(app.inputs.initial.alpha_deg, 5.0);
+}
+
+#[test]
+fn space_plays_to_the_impact_and_stops() {
+    let mut app = solved("ariane5-frm");
+    press(&mut app, " ");
+    let run = app.shown.as_ref().and_then(super::app::Shown::primary);
+    let mut anim = app.anim.unwrap();
+    assert!(anim.playing);
+    anim.tick(Duration::from_secs(3600), run);
+    assert!(!anim.playing);
+    assert_eq!(anim.t, run.unwrap().impact().unwrap().t);
+    press(&mut app, "]");
+    assert!(app.anim.unwrap().speed_factor() > 5.0);
+}

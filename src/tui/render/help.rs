@@ -12,19 +12,19 @@ pub const KEYS: &[(&str, &str)] = &[
     ("", "Parameters"),
     ("↑ ↓  j k", "move between fields"),
     ("Tab S-Tab", "next / previous pane"),
-    ("Enter", "edit; Enter commits, Esc cancels"),
-    ("+ -", "nudge by a step; choices cycle"),
-    ("PgUp PgDn", "ten steps (also Shift, _)"),
+    ("Enter", "edit; Enter/Esc ends it"),
+    ("+ -", "nudge; choices cycle"),
+    ("PgUp PgDn", "ten steps (Shift, _)"),
     ("u", "undo the last change"),
     ("", "Runs"),
-    ("r", "root of α‴: plus / minus"),
-    ("m", "model: reduced / direct"),
-    ("b", "overlay both roots (minus *)"),
-    ("c", "overlay both models"),
+    ("r", "root of α‴: plus/minus"),
+    ("m", "model: reduced/direct"),
+    ("b", "both roots (minus *)"),
+    ("c", "both models"),
     ("", "Files"),
-    ("p", "open a preset (also ./presets)"),
-    ("s", "save parameters as a preset"),
-    ("e", "export the time series as CSV"),
+    ("p", "open a preset"),
+    ("s", "save as a preset file"),
+    ("e", "export time series CSV"),
     ("", "Animation"),
     ("Space", "play / pause the fall"),
     ("[ ]", "slower / faster"),
@@ -36,11 +36,11 @@ pub const KEYS: &[(&str, &str)] = &[
 ];
 
 pub const NOTES: &[&str] = &[
-    "Inertia: the default I = mR²/2 is the source's choice (a cylinder's roll inertia). For a \
-     realistic pitch inertia set rocket.inertia_kg_m2, e.g. m(R²/4 + l²/12) ≈ 1.67e8 kg·m² \
-     for Ariane 5: oscillations become about 7.6× slower.",
-    "V is the speed in the free-falling frame (MODEL.md §4), not the ground speed; the \
-     summary's impact speed is the world speed.",
+    "Inertia: the default I = mR²/2 is the source's choice. For a realistic pitch inertia \
+     set rocket.inertia_kg_m2, e.g. m(R²/4 + l²/12) ≈ 1.67e8 kg·m² for Ariane 5 \
+     (oscillations about 7.6× slower).",
+    "p lists ./presets/*.toml too; s saves there. Files are replaced whole, never half-written.",
+    "V is the model's speed in the free-falling frame, not the ground speed.",
 ];
 
 fn key_lines(look: Look, keys: &[(&str, &str)]) -> Vec<Line<'static>> {
@@ -87,7 +87,8 @@ pub fn render(frame: &mut Frame, area: Rect, look: Look) {
         .collect();
     let note_rows = NOTES
         .iter()
-        .map(|n| (look.t(n).chars().count() as u16).div_ceil(width.saturating_sub(2).max(1)))
+        // One line of slack each: words wrap before the edge.
+        .map(|n| (look.t(n).chars().count() as u16).div_ceil(width.saturating_sub(2).max(1)) + 1)
         .sum::<u16>();
     let height = (key_rows + note_rows + 3).min(area.height);
     let popup = Rect {

@@ -70,7 +70,7 @@ fn wide(right: Rect, lines: u16, columns: u16) -> (Rect, Rect, Rect, Rect) {
 
 /// Summary across the top (as many rows as fit), trajectory beside α(t) over V(t) below.
 fn stacked(right: Rect, lines: u16) -> (Rect, Rect, Rect, Rect) {
-    let summary_height = (lines + 2).min((right.height * 9 / 20).max(5));
+    let summary_height = (lines + 2).min((right.height / 3).max(5));
     let [summary, charts] =
         Layout::vertical([Constraint::Length(summary_height), Constraint::Fill(1)]).areas(right);
     let [trajectory, series] =

@@ -50,7 +50,7 @@ pub fn draw(frame: &mut Frame, app: &App) {
 
 fn too_small(frame: &mut Frame, area: Rect, look: Look) {
     let text = format!(
-        "The window is {}×{}; tumble needs at least {MIN_WIDTH}×{MIN_HEIGHT}. Enlarge it, or press q to quit.",
+        "Window too small ({}×{}): tumble needs at least {MIN_WIDTH}×{MIN_HEIGHT}. Enlarge it, or press q to quit.",
         area.width, area.height
     );
     frame.render_widget(

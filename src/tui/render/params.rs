@@ -3,12 +3,13 @@
 use super::look::Look;
 use crate::tui::app::{App, Mode, SECTIONS, pane_fields, section_title};
 use crate::tui::line_edit::LineEdit;
+use crate::tui::values::value_text;
 use ratatui::Frame;
 use ratatui::layout::Rect;
 use ratatui::style::{Color, Modifier, Style};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Paragraph};
-use tumble::preset::fields::{self, Field, Kind};
+use tumble::preset::fields::Field;
 
 /// Wide enough for the longest label (`angle of attack α₀`).
 const LABEL_WIDTH: usize = 19;
@@ -21,7 +22,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, look: Look, pane: usize)
         let line = Line::from(vec![
             Span::raw(look.t("▸ ").into_owned()),
             Span::styled(section_title(section), look.title()),
-            Span::styled(format!(" ({count} fields, Tab)"), look.dim()),
+            Span::styled(format!(" ({count}, Tab)"), look.dim()),
         ]);
         frame.render_widget(Paragraph::new(line), area);
         return;
@@ -82,39 +83,6 @@ fn row<'a>(
         line.style(Style::default().add_modifier(Modifier::REVERSED))
     } else {
         line
-    }
-}
-
-/// The value as the pane shows it: compact numbers, and what an unset option stands for.
-pub fn value_text(app: &App, field: &Field) -> String {
-    match field.kind {
-        Kind::Number { .. } | Kind::OptionalNumber { .. } => {
-            match fields::number(&app.inputs, field.key) {
-                Some(v) => compact(v),
-                None => match app.derived(field) {
-                    Some(v) => format!("auto {}", compact(v)),
-                    None => "default".into(),
-                },
-            }
-        }
-        _ => fields::display(&app.inputs, field.key).unwrap_or_default(),
-    }
-}
-
-/// At most about ten characters: `1e-8` rather than `0.00000001`, `2.843e6` for millions.
-pub fn compact(v: f64) -> String {
-    let plain = format!("{v}");
-    if v != 0.0 && (v.abs() < 1e-3 || v.abs() >= 1e6 || plain.len() > 10) {
-        let e = format!("{v:.3e}");
-        // Trailing zeros of the mantissa say nothing: `1e-8`, not `1.000e-8`.
-        match e.split_once('e') {
-            Some((m, x)) if m.contains('.') => {
-                format!("{}e{x}", m.trim_end_matches('0').trim_end_matches('.'))
-            }
-            _ => e,
-        }
-    } else {
-        plain
     }
 }
 

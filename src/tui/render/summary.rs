@@ -99,19 +99,24 @@ fn millis(d: Duration) -> String {
 }
 
 pub fn render(frame: &mut Frame, area: Rect, app: &App, look: Look) {
-    let title = match (&app.shown, app.solving) {
-        (_, true) => Span::styled(
+    let title = match (&app.shown, app.solving, &app.failure) {
+        (_, true, _) => Span::styled(
             format!(" Summary · {} ", look.t("⟳ solving…")),
             Style::default()
                 .fg(Color::Yellow)
                 .add_modifier(Modifier::BOLD),
         ),
-        (Some(shown), false) => Span::styled(
+        (_, false, Some(_)) => Span::styled(
+            " Summary · last good run ",
+            Style::default().fg(Color::Red).add_modifier(Modifier::BOLD),
+        ),
+        (Some(shown), false, None) => Span::styled(
             format!(" Summary · solved in {} ", millis(shown.elapsed)),
             look.title(),
         ),
-        (None, false) => Span::styled(" Summary ", look.title()),
+        (None, false, None) => Span::styled(" Summary ", look.title()),
     };
+    let title = Span::styled(look.t(&title.content).into_owned(), title.style);
     let block = Block::bordered().title(title);
     let inner = block.inner(area);
     frame.render_widget(block, area);

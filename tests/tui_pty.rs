@@ -1,0 +1,135 @@
+//! End to end: the real binary in a pseudo-terminal (a tmux pane), driven by keys and read
+//! back from the screen. Skipped, with a message, where tmux is not installed.
+
+use std::process::Command;
+use std::time::{Duration, Instant};
+
+/// Only a hung program gets near this; the test asserts on screens, never on time.
+const HANG: Duration = Duration::from_secs(60);
+
+struct Tmux {
+    socket: String,
+}
+
+impl Tmux {
+    /// `label` keeps the servers of tests that run at once apart.
+    fn start(label: &str, command: &str, width: u16, height: u16) -> Option<Self> {
+        let tmux = Self {
+            socket: format!("tumble-pty-{label}-{}", std::process::id()),
+        };
+        let status = tmux
+            .cmd(&["new-session", "-d", "-s", "t", "-x", &width.to_string()])
+            .args(["-y", &height.to_string(), command])
+            .status()
+            .ok()?;
+        status.success().then_some(tmux)
+    }
+
+    /// A private server (`-L`), so the test never touches anyone's sessions.
+    fn cmd(&self, args: &[&str]) -> Command {
+        let mut c = Command::new("tmux");
+        c.args(["-L", &self.socket, "-f", "/dev/null"]).args(args);
+        c
+    }
+
+    fn keys(&self, keys: &[&str]) {
+        for k in keys {
+            let ok = self.cmd(&["send-keys", "-t", "t", k]).status().unwrap();
+            assert!(ok.success(), "send-keys {k}");
+        }
+    }
+
+    fn screen(&self) -> String {
+        let out = self
+            .cmd(&["capture-pane", "-p", "-t", "t"])
+            .output()
+            .unwrap();
+        String::from_utf8_lossy(&out.stdout).into_owned()
+    }
+
+    fn wait_for(&self, text: &str) -> String {
+        let start = Instant::now();
+        loop {
+            let screen = self.screen();
+            if screen.contains(text) {
+                return screen;
+            }
+            assert!(
+                start.elapsed() < HANG,
+                "never showed {text:?}; the screen was:\n{screen}"
+            );
+            std::thread::sleep(Duration::from_millis(50));
+        }
+    }
+}
+
+impl Drop for Tmux {
+    fn drop(&mut self) {
+        let _ = self.cmd(&["kill-server"]).status();
+    }
+}
+
+fn tmux_works() -> bool {
+    Command::new("tmux")
+        .arg("-V")
+        .output()
+        .is_ok_and(|o| o.status.success())
+}
+
+#[test]
+fn the_explorer_solves_overlays_edits_and_quits_cleanly() {
+    if !tmux_works() {
+        eprintln!("skipped: tmux is not installed, so there is no pseudo-terminal to drive");
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("tumble-pty-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let command = format!(
+        "cd {} && {} tui ariane5-om; echo tumble-exit=$?; sleep 30",
+        dir.display(),
+        env!("CARGO_BIN_EXE_tumble")
+    );
+    let tmux = Tmux::start("explore", &command, 100, 30).expect("tmux starts a session");
+
+    let screen = tmux.wait_for("solved in");
+    assert!(screen.contains("fall mode"), "{screen}");
+    assert!(screen.contains("OM"), "{screen}");
+
+    tmux.keys(&["b"]);
+    tmux.wait_for("minus *");
+
+    tmux.keys(&["?"]);
+    tmux.wait_for("Help");
+    tmux.keys(&["Escape"]);
+
+    // α₀ = 85° tumbles: the first field of the second pane.
+    tmux.keys(&["Tab", "Enter", "C-u", "85", "Enter"]);
+    tmux.wait_for("initial.alpha_deg = 85");
+    tmux.wait_for("FRM");
+
+    tmux.keys(&["Enter", "C-u", "oops", "Enter"]);
+    tmux.wait_for("not a number");
+
+    tmux.keys(&["q"]);
+    let screen = tmux.wait_for("tumble-exit=");
+    assert!(screen.contains("tumble-exit=0"), "{screen}");
+    // Back on the normal screen: the explorer's panes are gone.
+    assert!(!screen.contains("fall mode"), "{screen}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_tiny_window_says_so_instead_of_crashing() {
+    if !tmux_works() {
+        eprintln!("skipped: tmux is not installed, so there is no pseudo-terminal to drive");
+        return;
+    }
+    let command = format!(
+        "{}; echo tumble-exit=$?; sleep 30",
+        env!("CARGO_BIN_EXE_tumble")
+    );
+    let tmux = Tmux::start("tiny", &command, 40, 10).expect("tmux starts a session");
+    tmux.wait_for("too small");
+    tmux.keys(&["q"]);
+    assert!(tmux.wait_for("tumble-exit=").contains("tumble-exit=0"));
+}
