@@ -85,11 +85,13 @@ pub fn render(frame: &mut Frame, area: Rect, look: Look) {
         .iter()
         .map(|n| Line::from(look.t(n).into_owned()))
         .collect();
+    let note_width = width.saturating_sub(2).max(1);
     let note_rows = NOTES
         .iter()
-        // One line of slack each: words wrap before the edge.
-        .map(|n| (look.t(n).chars().count() as u16).div_ceil(width.saturating_sub(2).max(1)) + 1)
-        .sum::<u16>();
+        .map(|n| (look.t(n).chars().count() as u16).div_ceil(note_width))
+        .sum::<u16>()
+        // Words wrap before the edge: a line of slack.
+        + 1;
     let height = (key_rows + note_rows + 3).min(area.height);
     let popup = Rect {
         x: area.x + (area.width - width) / 2,

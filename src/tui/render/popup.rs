@@ -52,7 +52,7 @@ pub fn render(frame: &mut Frame, area: Rect, mode: &Mode, look: Look) {
     frame.render_widget(Clear, popup);
     let block = Block::bordered()
         .border_style(Style::default().fg(Color::Yellow))
-        .title(Span::styled(format!(" {title} "), look.title()));
+        .title(Span::styled(format!(" {} ", look.t(title)), look.title()));
     frame.render_widget(
         Paragraph::new(lines)
             .block(block)
