@@ -98,6 +98,8 @@ fn counts(direction: Direction, sign_after: f64) -> bool {
 }
 
 /// Integrates from `(t0, y0)` to `t_end`, reporting to `observer`.
+// The loop over events reads and writes several per-event arrays by the same index.
+#[allow(clippy::too_many_arguments, clippy::needless_range_loop)]
 pub fn integrate<const N: usize, S, M, O>(
     sys: &mut S,
     method: &mut M,
