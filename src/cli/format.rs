@@ -128,7 +128,7 @@ pub fn summary_table(inputs: &Inputs, s: &Summary) -> String {
 }
 
 /// Columns a label takes: combining marks (the dot of α̇) take none.
-fn display_width(s: &str) -> usize {
+pub fn display_width(s: &str) -> usize {
     s.chars()
         .filter(|c| !('\u{300}'..='\u{36f}').contains(c))
         .count()

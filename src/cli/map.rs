@@ -1,14 +1,275 @@
-//! `tumble map` (issue 4): not built yet.
+//! `tumble map`: the fall mode over a grid of two inputs, as a character map with the
+//! pendulum picture's predicted boundary drawn in, or the grid as JSON or CSV.
 
-use super::CliError;
+use super::sweep::{progress, sweep_error};
+use super::{CliError, Format, emit, format::json, plot};
+use serde::Serialize;
+use std::fmt::Write;
+use std::path::PathBuf;
+use std::sync::atomic::AtomicBool;
+use tumble::model::Inputs;
+use tumble::preset::fields::format_number;
+use tumble::preset::{self, Field};
+use tumble::sim::map::{self, Cell, Grid};
+use tumble::sim::mode::{FallMode, ModeKind};
+use tumble::sim::sweep::{self, Control};
 
 #[derive(Debug, Clone, clap::Args)]
+#[command(
+    after_help = "VALUES is a list V1,V2,... or a range START:STOP:STEP (STOP included); \
+                        the grid is sorted. Exit status: 0 when every run succeeded, 1 when some \
+                        run failed (its cell shows x), 2 for bad input."
+)]
 pub struct MapArgs {
     /// An embedded preset name or a path to a preset file.
-    #[arg(default_value = tumble::preset::DEFAULT_PRESET)]
+    #[arg(default_value = preset::DEFAULT_PRESET)]
     pub preset: String,
+    /// The numeric key along the horizontal axis, e.g. initial.alpha_deg.
+    #[arg(long, value_name = "KEY")]
+    pub x: String,
+    /// Its values.
+    #[arg(long, value_name = "VALUES", allow_hyphen_values = true)]
+    pub xs: String,
+    /// The numeric key along the vertical axis, e.g. initial.alpha_rate_deg_s.
+    #[arg(long, value_name = "KEY")]
+    pub y: String,
+    /// Its values.
+    #[arg(long, value_name = "VALUES", allow_hyphen_values = true)]
+    pub ys: String,
+    /// Override a key of the base preset (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
+    #[arg(long, value_enum, default_value = "table")]
+    pub format: Format,
+    /// Write to this file instead of stdout.
+    #[arg(long, value_name = "FILE")]
+    pub out: Option<PathBuf>,
+    /// Also draw the map to FILE.svg or FILE.png.
+    #[arg(long, value_name = "FILE")]
+    pub plot: Option<PathBuf>,
 }
 
-pub fn run(_args: MapArgs) -> Result<(), CliError> {
-    Err(CliError::Usage("tumble map is not built yet".into()))
+fn axis(
+    flag: &str,
+    key: &str,
+    values_flag: &str,
+    text: &str,
+) -> Result<(&'static Field, Vec<f64>), CliError> {
+    let field = sweep::numeric_field(key).map_err(|e| sweep_error(flag, e))?;
+    let mut values = sweep::parse_values(text).map_err(|e| sweep_error(values_flag, e))?;
+    values.sort_by(f64::total_cmp);
+    values.dedup();
+    Ok((field, values))
+}
+
+pub fn run(args: MapArgs) -> Result<(), CliError> {
+    let base = super::run::load_inputs(&args.preset, &args.set)?;
+    let (xf, xs) = axis("--x", &args.x, "--xs", &args.xs)?;
+    let (yf, ys) = axis("--y", &args.y, "--ys", &args.ys)?;
+    if let Some(path) = &args.plot {
+        plot::check_path(path)?;
+    }
+    let bar = progress(xs.len() * ys.len());
+    let control = Control {
+        cancel: &AtomicBool::new(false),
+        on_done: &|_| bar.inc(1),
+    };
+    let grid = map::map(&base, (xf.key, &xs), (yf.key, &ys), &control)
+        .map_err(|e| sweep_error("--xs/--ys", e))?
+        .map_err(|_| CliError::Usage("the map was cancelled".into()))?;
+    bar.finish_and_clear();
+    let text = match args.format {
+        Format::Table => character_map(&base, (xf, yf), &grid),
+        Format::Json => json(&JsonGrid::new(&grid)),
+        Format::Csv => csv(&grid),
+    };
+    emit(&text, args.out.as_deref())?;
+    if let Some(path) = &args.plot {
+        let desc = |f: &Field| format!("{} ({}, {})", f.label, f.key, f.unit);
+        plot::save(
+            path,
+            &plot::ModeMap {
+                title: format!("{}: fall mode", base.name),
+                x_desc: desc(xf),
+                y_desc: desc(yf),
+                grid: &grid,
+            },
+        )?;
+    }
+    let failed = grid.cells.iter().filter(|c| c.mode.is_err()).count();
+    match grid
+        .cells
+        .iter()
+        .find_map(|c| c.mode.as_ref().err().map(|e| (c, e)))
+    {
+        None => Ok(()),
+        Some((c, e)) => Err(CliError::Failed(format!(
+            "{failed} of {} runs failed; the first, {} = {}, {} = {}: {e}",
+            grid.cells.len(),
+            grid.x_key,
+            format_number(c.x),
+            grid.y_key,
+            format_number(c.y)
+        ))),
+    }
+}
+
+fn symbol(cell: &Cell) -> char {
+    match &cell.mode {
+        Err(_) => 'x',
+        Ok(m) => match m.kind {
+            ModeKind::Oscillatory => 'o',
+            ModeKind::FullRevolution => '#',
+            ModeKind::FrmToOm => '>',
+            ModeKind::OmToFrm => '<',
+            ModeKind::Undetermined => '?',
+        },
+    }
+}
+
+/// One character per cell, highest y on top; `|` and `-` between two cells mark where the
+/// pendulum picture's prediction changes, i.e. its boundary.
+fn character_map(base: &Inputs, (xf, yf): (&Field, &Field), g: &Grid) -> String {
+    let (nx, ny) = (g.xs.len(), g.ys.len());
+    let labels: Vec<String> = g.ys.iter().map(|&y| format_number(y)).collect();
+    let w = labels.iter().map(String::len).max().unwrap_or(0);
+    let mut out = format!(
+        "{}: fall mode over {} ({}) × {} ({}); model {}, root {}\n\
+         o OM   # FRM   > FRM->OM   < OM->FRM   ? undetermined   x run failed\n\
+         | and - : the boundary the pendulum picture predicts (MODEL.md §8)\n\n{} ({})\n",
+        base.name,
+        xf.label,
+        xf.key,
+        yf.label,
+        yf.key,
+        super::format::name(&base.run.model),
+        super::format::name(&base.run.root),
+        yf.key,
+        yf.unit,
+    );
+    let predicted = |i: usize, j: usize| g.cell(i, j).predicted_tumbling;
+    for j in (0..ny).rev() {
+        let mut line = format!("{:>w$} ", labels[j]);
+        for i in 0..nx {
+            line.push(if i > 0 && predicted(i - 1, j) != predicted(i, j) {
+                '|'
+            } else {
+                ' '
+            });
+            line.push(symbol(g.cell(i, j)));
+        }
+        let _ = writeln!(out, "{}", line.trim_end());
+        if j > 0 && (0..nx).any(|i| predicted(i, j) != predicted(i, j - 1)) {
+            let marks: String = (0..nx)
+                .map(|i| {
+                    if predicted(i, j) != predicted(i, j - 1) {
+                        " -"
+                    } else {
+                        "  "
+                    }
+                })
+                .collect();
+            let _ = writeln!(out, "{:w$} {}", "", marks.trim_end());
+        }
+    }
+    let (first, last) = (format_number(g.xs[0]), format_number(g.xs[nx - 1]));
+    let span = (2 * nx).saturating_sub(1 + first.len());
+    let _ = writeln!(out, "{:w$}  {first}{last:>span$}", "");
+    let _ = writeln!(out, "{:w$}  {} ({})", "", xf.key, xf.unit);
+    let compared = g.cells.iter().filter(|c| c.agrees().is_some()).count();
+    let agree = g.cells.iter().filter(|c| c.agrees() == Some(true)).count();
+    let off = g.disagreements_off_boundary().len();
+    let _ = writeln!(
+        out,
+        "\nthe pendulum picture agrees with the simulated OM/FRM in {agree} of {compared} cells; \
+         {} disagree, {off} of them more than one cell from its boundary",
+        compared - agree
+    );
+    out
+}
+
+#[derive(Serialize)]
+struct Axis<'a> {
+    param: &'a str,
+    values: &'a [f64],
+}
+
+#[derive(Serialize)]
+struct JsonCell<'a> {
+    x: f64,
+    y: f64,
+    mode: Option<&'a FallMode>,
+    predicted: &'static str,
+    agrees: Option<bool>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    error: Option<String>,
+}
+
+#[derive(Serialize)]
+struct JsonGrid<'a> {
+    x: Axis<'a>,
+    y: Axis<'a>,
+    cells: Vec<JsonCell<'a>>,
+}
+
+fn predicted(cell: &Cell) -> &'static str {
+    if cell.predicted_tumbling { "FRM" } else { "OM" }
+}
+
+impl<'a> JsonGrid<'a> {
+    fn new(g: &'a Grid) -> Self {
+        Self {
+            x: Axis {
+                param: &g.x_key,
+                values: &g.xs,
+            },
+            y: Axis {
+                param: &g.y_key,
+                values: &g.ys,
+            },
+            cells: g
+                .cells
+                .iter()
+                .map(|c| JsonCell {
+                    x: c.x,
+                    y: c.y,
+                    mode: c.mode.as_ref().ok(),
+                    predicted: predicted(c),
+                    agrees: c.agrees(),
+                    error: c.mode.as_ref().err().map(ToString::to_string),
+                })
+                .collect(),
+        }
+    }
+}
+
+fn csv(g: &Grid) -> String {
+    let mut out = format!(
+        "{},{},mode,predicted,agrees,period_s,centre_deg,amplitude_deg,transition_time_s,error\n",
+        g.x_key, g.y_key
+    );
+    let opt = |v: Option<f64>| v.map(format_number).unwrap_or_default();
+    for c in &g.cells {
+        let head = format!("{},{}", format_number(c.x), format_number(c.y));
+        let _ = match &c.mode {
+            Ok(m) => writeln!(
+                out,
+                "{head},{},{},{},{},{},{},{},",
+                m.kind.label(),
+                predicted(c),
+                c.agrees().map(|a| a.to_string()).unwrap_or_default(),
+                opt(m.period_s),
+                opt(m.centre_deg),
+                opt(m.amplitude_deg),
+                opt(m.transition_time_s)
+            ),
+            Err(e) => writeln!(
+                out,
+                "{head},,{},,,,,,\"{}\"",
+                predicted(c),
+                e.to_string().replace('"', "\"\"")
+            ),
+        };
+    }
+    out
 }

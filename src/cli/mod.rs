@@ -3,9 +3,11 @@
 mod atmosphere;
 pub mod format;
 mod map;
+mod plot;
 mod presets;
 pub mod run;
 mod sweep;
+mod sweep_rows;
 
 use clap::{Parser, Subcommand, ValueEnum};
 use tumble::preset::InputError;
@@ -76,6 +78,9 @@ pub enum CliError {
     Sim(#[from] SimError),
     #[error("{0}")]
     Usage(String),
+    /// Some runs of a sweep or map failed; the output still holds every row.
+    #[error("{0}")]
+    Failed(String),
     #[error("cannot write {path}: {reason}")]
     Write { path: String, reason: String },
 }
@@ -84,7 +89,7 @@ impl CliError {
     pub fn exit_code(&self) -> u8 {
         match self {
             CliError::Input(_) | CliError::Usage(_) | CliError::Sim(SimError::Input(_)) => 2,
-            CliError::Sim(SimError::Solve(_)) | CliError::Write { .. } => 1,
+            CliError::Sim(SimError::Solve(_)) | CliError::Failed(_) | CliError::Write { .. } => 1,
         }
     }
 }

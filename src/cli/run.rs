@@ -18,6 +18,9 @@ pub struct RunArgs {
     /// Write to this file instead of stdout.
     #[arg(long, value_name = "FILE")]
     pub out: Option<PathBuf>,
+    /// Also draw the trajectory, α(t) and V(t) to FILE.svg or FILE.png.
+    #[arg(long, value_name = "FILE")]
+    pub plot: Option<PathBuf>,
 }
 
 impl Default for RunArgs {
@@ -27,6 +30,7 @@ impl Default for RunArgs {
             set: Vec::new(),
             format: Format::Table,
             out: None,
+            plot: None,
         }
     }
 }
@@ -40,11 +44,18 @@ pub fn load_inputs(name: &str, set: &[String]) -> Result<tumble::model::Inputs, 
 
 pub fn run(args: RunArgs) -> Result<(), CliError> {
     let inputs = load_inputs(&args.preset, &args.set)?;
+    if let Some(path) = &args.plot {
+        super::plot::check_path(path)?;
+    }
     let result = tumble::sim::run(&inputs, &AtomicBool::new(false))?;
     let text = match args.format {
         Format::Table => format::summary_table(&inputs, &result.summary),
         Format::Json => format::json(&result.summary),
         Format::Csv => format::time_series_csv(&result.samples),
     };
-    emit(&text, args.out.as_deref())
+    emit(&text, args.out.as_deref())?;
+    match &args.plot {
+        Some(path) => super::plot::save(path, &super::plot::Curves::single(&inputs, &result)),
+        None => Ok(()),
+    }
 }

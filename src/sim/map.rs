@@ -41,9 +41,19 @@ pub struct Cell {
 }
 
 impl Cell {
-    /// Whether the simulation and the pendulum picture agree on how the body starts.
-    pub fn agrees(&self) -> bool {
-        matches!(&self.mode, Ok(m) if starts_tumbling(m.kind) == Some(self.predicted_tumbling))
+    /// Whether the run started tumbling; `None` if it failed or its mode is undetermined.
+    pub fn simulated_tumbling(&self) -> Option<bool> {
+        self.mode
+            .as_ref()
+            .ok()
+            .and_then(|m| starts_tumbling(m.kind))
+    }
+
+    /// Whether the simulation and the pendulum picture agree on how the body starts; `None`
+    /// where the simulation gives no OM or FRM to compare.
+    pub fn agrees(&self) -> Option<bool> {
+        self.simulated_tumbling()
+            .map(|tumbles| tumbles == self.predicted_tumbling)
     }
 }
 
@@ -73,13 +83,15 @@ impl Grid {
         })
     }
 
-    /// Cells whose simulation disagrees with the prediction and that lie away from the
-    /// predicted boundary: the picture's real failures, as (i, j).
+    /// Cells whose simulated OM or FRM disagrees with the prediction and that lie away from
+    /// the predicted boundary: the picture's real failures, as (i, j).
     pub fn disagreements_off_boundary(&self) -> Vec<(usize, usize)> {
         let nx = self.xs.len();
         (0..self.cells.len())
             .map(|k| (k % nx, k / nx))
-            .filter(|&(i, j)| !self.cell(i, j).agrees() && !self.near_predicted_boundary(i, j))
+            .filter(|&(i, j)| {
+                self.cell(i, j).agrees() == Some(false) && !self.near_predicted_boundary(i, j)
+            })
             .collect()
     }
 }

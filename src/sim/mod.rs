@@ -1,6 +1,7 @@
 //! One run: inputs → time series + summary. The TUI and every command call [`run`].
 
 pub mod analytic;
+pub mod columns;
 pub mod map;
 pub mod mode;
 mod record;
