@@ -128,17 +128,24 @@ impl<'a> Rows<'a> {
         roots.then(|| header.push("root".into()));
         header.extend(columns::HEADERS.iter().map(|h| h.to_string()));
         let mut lines = vec![header];
+        let mut failures = String::new();
         for (case, result) in self.cases.iter().zip(&self.results) {
             let mut line = vec![format_number(case.value)];
             models.then(|| line.push(name(&case.model)));
             roots.then(|| line.push(name(&case.root)));
             match result {
                 Ok((s, _)) => line.extend(columns::cells(s)),
-                Err(e) => line.push(format!("failed: {e}")),
+                Err(e) => {
+                    line.push("failed".into());
+                    let _ = writeln!(failures, "  {}: {e}", line.join(", "));
+                }
             }
             lines.push(line);
         }
         out.push_str(&aligned(&lines));
+        if !failures.is_empty() {
+            let _ = write!(out, "\nfailed runs ({}):\n{failures}", self.field.key);
+        }
         out
     }
 
