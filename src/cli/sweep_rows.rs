@@ -20,6 +20,8 @@ pub struct Rows<'a> {
     base: &'a Inputs,
     cases: &'a [Case],
     results: Vec<Outcome>,
+    /// Whether the sweep runs more than one model, more than one root.
+    varies: (bool, bool),
 }
 
 #[derive(Serialize)]
@@ -81,20 +83,31 @@ impl<'a> Rows<'a> {
         cases: &'a [Case],
         results: Vec<Outcome>,
     ) -> Self {
+        let varies = |f: fn(&Case) -> String| cases.windows(2).any(|w| f(&w[0]) != f(&w[1]));
         Self {
             field,
             base,
             cases,
             results,
+            varies: (varies(|c| name(&c.model)), varies(|c| name(&c.root))),
         }
     }
 
-    fn varies<T: PartialEq>(&self, f: impl Fn(&Case) -> T) -> bool {
-        self.cases.windows(2).any(|w| f(&w[0]) != f(&w[1]))
+    /// The case's model and root, where the sweep runs more than one of them.
+    fn settings(&self, case: &Case) -> Vec<String> {
+        let (models, roots) = self.varies;
+        let mut out = Vec::new();
+        if models {
+            out.push(name(&case.model));
+        }
+        if roots {
+            out.push(name(&case.root));
+        }
+        out
     }
 
     pub fn table(&self) -> String {
-        let (models, roots) = (self.varies(|c| c.model), self.varies(|c| c.root));
+        let (models, roots) = self.varies;
         let r = &self.base.run;
         let mut out = format!(
             "{}: {} ({}) over {} values; {}{}{}, rtol {:e}\n\n",
@@ -124,20 +137,23 @@ impl<'a> Rows<'a> {
             format!(" ({})", self.field.unit)
         };
         let mut header = vec![format!("{}{unit}", self.field.key)];
-        models.then(|| header.push("model".into()));
-        roots.then(|| header.push("root".into()));
+        if models {
+            header.push("model".into());
+        }
+        if roots {
+            header.push("root".into());
+        }
         header.extend(columns::HEADERS.iter().map(|h| h.to_string()));
         let mut lines = vec![header];
         let mut failures = String::new();
         for (case, result) in self.cases.iter().zip(&self.results) {
             let mut line = vec![format_number(case.value)];
-            models.then(|| line.push(name(&case.model)));
-            roots.then(|| line.push(name(&case.root)));
+            line.extend(self.settings(case));
             match result {
                 Ok((s, _)) => line.extend(columns::cells(s)),
                 Err(e) => {
-                    line.push("failed".into());
                     let _ = writeln!(failures, "  {}: {e}", line.join(", "));
+                    line.push("failed".into());
                 }
             }
             lines.push(line);
@@ -210,7 +226,6 @@ impl<'a> Rows<'a> {
 
     /// Every successful run's curves, labelled by the swept value (and root, model if they vary).
     pub fn figure(&self) -> plot::Curves<'_> {
-        let (models, roots) = (self.varies(|c| c.model), self.varies(|c| c.root));
         let symbol = self
             .field
             .label
@@ -228,8 +243,9 @@ impl<'a> Rows<'a> {
                     format_number(case.value),
                     self.field.unit
                 );
-                models.then(|| label.push_str(&format!(", {}", name(&case.model))));
-                roots.then(|| label.push_str(&format!(", {}", name(&case.root))));
+                for setting in self.settings(case) {
+                    label.push_str(&format!(", {setting}"));
+                }
                 Some(plot::Curve { label, samples })
             })
             .collect();
