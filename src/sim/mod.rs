@@ -108,8 +108,7 @@ fn solve<F: Formulation>(
         SolverKind::Dopri5 => integrate(
             &mut sys,
             &mut Dopri5::new(),
-            0.0,
-            y0,
+            (0.0, y0),
             duration,
             &opts,
             cancel,
@@ -118,8 +117,7 @@ fn solve<F: Formulation>(
         SolverKind::Rosenbrock23 => integrate(
             &mut sys,
             &mut Rosenbrock23::new(),
-            0.0,
-            y0,
+            (0.0, y0),
             duration,
             &opts,
             cancel,

@@ -294,6 +294,14 @@ mod tests {
     }
 
     #[test]
+    fn a_case_runs_exactly_its_value() {
+        for v in [0.1 + 0.2, 1.234_567_890_123_45e-7, 7.8e5 * 3.0, 1e11 + 0.5] {
+            let inputs = with_value(&Inputs::default(), "rocket.mass_kg", v).unwrap();
+            assert_eq!(inputs.rocket.mass_kg, v);
+        }
+    }
+
+    #[test]
     fn cases_are_value_major_then_model_then_root() {
         let base = Inputs::default();
         let c = cases(

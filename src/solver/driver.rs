@@ -1,10 +1,8 @@
 //! The integration loop shared by every method: step-size control, events, cancellation,
 //! the step budget and divergence checks.
 
-use super::roots::bracket_root;
-use super::{
-    DenseOutput, Direction, EventAction, Method, OdeSystem, SolveError, State, Stats, Tolerance,
-};
+use super::events::crossings_on_step;
+use super::{DenseOutput, EventAction, Method, OdeSystem, SolveError, State, Stats, Tolerance};
 use std::sync::atomic::{AtomicBool, Ordering};
 
 /// How step sizes are chosen.
@@ -62,16 +60,6 @@ pub struct Outcome<const N: usize> {
     pub stopped_by: Option<usize>,
 }
 
-/// A sign change of one event function within a step.
-struct Crossing {
-    t: f64,
-    index: usize,
-    sign_after: f64,
-    /// Whether its direction is one the event watches.
-    counted: bool,
-    action: EventAction,
-}
-
 /// Step-size controller constants of Hairer's DOPRI5 (PI control, β = 0.04).
 const SAFETY: f64 = 0.9;
 const FAC_MIN: f64 = 0.2;
@@ -89,22 +77,11 @@ pub fn sign(x: f64) -> f64 {
     }
 }
 
-fn counts(direction: Direction, sign_after: f64) -> bool {
-    match direction {
-        Direction::Both => true,
-        Direction::Rising => sign_after > 0.0,
-        Direction::Falling => sign_after < 0.0,
-    }
-}
-
-/// Integrates from `(t0, y0)` to `t_end`, reporting to `observer`.
-// The loop over events reads and writes several per-event arrays by the same index.
-#[allow(clippy::too_many_arguments, clippy::needless_range_loop)]
+/// Integrates from `start = (t0, y0)` to `t_end`, reporting to `observer`.
 pub fn integrate<const N: usize, S, M, O>(
     sys: &mut S,
     method: &mut M,
-    t0: f64,
-    y0: State<N>,
+    start: (f64, State<N>),
     t_end: f64,
     opts: &Options,
     cancel: &AtomicBool,
@@ -116,7 +93,7 @@ where
     O: Observer<N>,
 {
     let mut stats = Stats::default();
-    let (mut t, mut y) = (t0, y0);
+    let (mut t, mut y) = start;
     method.reset(sys, t, &y, &mut stats.rhs_evals);
     let n_events = sys.events().len();
     let mut last_sign: Vec<f64> = (0..n_events).map(|i| sign(sys.event(i, t, &y))).collect();
@@ -151,7 +128,8 @@ where
         if h <= 16.0 * f64::EPSILON * t.abs().max(1.0) {
             return Err(SolveError::StepSizeUnderflow { t, h });
         }
-        let last = t + h >= t_end;
+        // As in DOPRI5: stretch the step to the end rather than leave a sliver after it.
+        let last = t + 1.01 * h >= t_end;
         let h_try = if last { t_end - t } else { h };
         let attempt = method.attempt(sys, t, &y, h_try, &tol, &mut stats.rhs_evals);
         let finite = attempt.y1.iter().all(|v| v.is_finite()) && attempt.error.is_finite();
@@ -173,54 +151,27 @@ where
         }
         stats.steps_accepted += 1;
 
-        // Events: find every sign change on this step, then keep the step up to the first
-        // that must end it. Grid points and events reach the observer in time order.
         let t1 = t + h_try;
         let dense = attempt.dense;
-        let mut crossings: Vec<Crossing> = Vec::new();
-        for i in 0..n_events {
-            let g1 = sys.event(i, t1, &attempt.y1);
-            let sign_after = sign(g1);
-            if sign_after == 0.0 || sign_after == last_sign[i] {
-                continue;
-            }
-            if last_sign[i] == 0.0 {
-                last_sign[i] = sign_after;
-                continue;
-            }
-            // The value at t is forced to the old sign: after a located event it may sit a
-            // rounding error on the wrong side of zero.
-            let g0 = -sign_after * sys.event(i, t, &y).abs().max(f64::MIN_POSITIVE);
-            let g = |s: f64| sys.event(i, s, &dense.eval(s));
-            let te = bracket_root(g, t, g0, t1, g1, opts.event_tolerance);
-            let spec = sys.events()[i];
-            let counted = counts(spec.direction, sign_after);
-            crossings.push(Crossing {
-                t: te,
-                index: i,
-                sign_after,
-                counted,
-                action: spec.action,
-            });
-        }
-        crossings.sort_by(|a, b| a.t.total_cmp(&b.t));
-        let cut = crossings
-            .iter()
-            .position(|c| c.counted && c.action != EventAction::Record);
-        crossings.truncate(cut.map_or(crossings.len(), |k| k + 1));
-        let t_stop = cut.map_or(t1, |k| crossings[k].t);
+        let crossings = crossings_on_step(
+            sys,
+            &dense,
+            (t, &y),
+            (t1, &attempt.y1),
+            &mut last_sign,
+            opts,
+        );
+        let cut = crossings.last().filter(|c| c.ends_step()).map(|c| c.t);
+        let t_stop = cut.unwrap_or(t1);
         let y_stop = if cut.is_some() {
             dense.eval(t_stop)
         } else {
             attempt.y1
         };
 
+        // Grid points and events reach the observer in time order.
         let mut stopped_by = None;
-        for c in &crossings {
-            last_sign[c.index] = c.sign_after;
-            if !c.counted {
-                continue;
-            }
+        for c in crossings.iter().filter(|c| c.counted) {
             observer.step(&dense, c.t);
             let ye = if c.t == t_stop {
                 y_stop
@@ -230,7 +181,7 @@ where
             observer.event(c.index, c.t, &ye);
             match c.action {
                 EventAction::Record => {}
-                EventAction::Stop => stopped_by = stopped_by.or(Some(c.index)),
+                EventAction::Stop => stopped_by = Some(c.index),
                 EventAction::Switch => sys.switch(c.index, c.t, &ye, c.sign_after),
             }
         }
