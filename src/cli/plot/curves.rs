@@ -23,14 +23,12 @@ impl<'a> Curves<'a> {
     /// The figure of one run, titled by its preset and settings.
     pub fn single(inputs: &tumble::model::Inputs, run: &'a tumble::sim::Run) -> Self {
         let s = &run.summary;
-        use crate::cli::format::name;
         Curves {
             title: format!(
-                "{}: {} (model {}, root {})",
+                "{}: {}, {}",
                 inputs.name,
                 s.mode.kind.label(),
-                name(&s.model),
-                name(&s.root)
+                crate::cli::format::model_label(s)
             ),
             curves: vec![Curve {
                 label: String::new(),
