@@ -10,16 +10,54 @@ use tumble::preset::fields;
 /// A small step budget keeps wild but valid inputs quick: they end with a typed error.
 const BUDGET: u64 = 5_000;
 
+type RocketValues = (f64, f64, f64, f64, f64, f64, f64, Option<f64>);
+type InitialValues = (f64, f64, f64, f64, f64, f64);
+type RunValues = (f64, f64, ModelKind, Root, SolverKind, f64, f64, bool);
+type EnvValues = (AeroKind, AtmosphereKind, f64);
+
+/// Inputs from drawn values, in the order of the preset's keys.
+fn assemble((r, i, u, e): (RocketValues, InitialValues, RunValues, EnvValues)) -> Inputs {
+    let mut inputs = Inputs::default();
+    let k = &mut inputs.rocket;
+    (k.mass_kg, k.radius_m, k.height_m, k.cp_cm_offset_m) = (r.0, r.1, r.2, r.3);
+    (k.lift_slope_per_rad, k.friction_drag) = (r.4, r.5);
+    (k.induced_drag_factor, k.inertia_kg_m2) = (r.6, r.7);
+    let n = &mut inputs.initial;
+    (n.alpha_deg, n.alpha_rate_deg_s, n.speed_m_s) = (i.0, i.1, i.2);
+    (n.flight_path_deg, n.x_m, n.altitude_m) = (i.3, i.4, i.5);
+    let s = &mut inputs.run;
+    (s.duration_s, s.output_step_s, s.model, s.root) = (u.0, u.1, u.2, u.3);
+    (s.solver, s.rtol, s.atol, s.stop_at_ground) = (u.4, u.5, u.6, u.7);
+    let (aero, atmosphere, density) = e;
+    (inputs.aero.model, inputs.atmosphere.model) = (aero, atmosphere);
+    inputs.atmosphere.density_kg_m3 = density;
+    inputs
+}
+
+fn choices() -> impl Strategy<Value = (ModelKind, Root, SolverKind, AeroKind, AtmosphereKind)> {
+    (
+        prop::sample::select(vec![ModelKind::Reduced, ModelKind::Direct]),
+        prop::sample::select(vec![Root::Plus, Root::Minus]),
+        prop::sample::select(vec![SolverKind::Dopri5, SolverKind::Rosenbrock23]),
+        prop::sample::select(vec![AeroKind::FullCircle, AeroKind::SmallAngle]),
+        prop::sample::select(vec![AtmosphereKind::Ussa76, AtmosphereKind::Constant]),
+    )
+}
+
 /// Any f64 at all, with the awkward ones and values near the Ariane defaults made likely.
 fn number(typical: f64) -> impl Strategy<Value = f64> {
     prop_oneof![
         3 => (-3.0..3.0f64).prop_map(move |k| typical * 10f64.powf(k)),
         2 => (-3.0..3.0f64).prop_map(move |k| -typical * 10f64.powf(k)),
         2 => any::<f64>(),
-        1 => prop::sample::select(vec![0.0, -0.0, f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 1e300, -1e300, 1e-300, f64::MIN_POSITIVE]),
+        1 => prop::sample::select(vec![
+            0.0, -0.0, f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 1e300, -1e300, 1e-300,
+            f64::MIN_POSITIVE,
+        ]),
     ]
 }
 
+/// The whole input space: most draws break some rule.
 fn inputs() -> impl Strategy<Value = Inputs> {
     let rocket = (
         number(780_000.0),
@@ -39,50 +77,16 @@ fn inputs() -> impl Strategy<Value = Inputs> {
         number(1.0),
         number(2000.0),
     );
-    let run = (
+    let numbers = (
         number(200.0),
         number(1.0),
-        prop::sample::select(vec![ModelKind::Reduced, ModelKind::Direct]),
-        prop::sample::select(vec![Root::Plus, Root::Minus]),
-        prop::sample::select(vec![SolverKind::Dopri5, SolverKind::Rosenbrock23]),
         number(1e-6),
         number(1e-10),
         any::<bool>(),
     );
-    let env = (
-        prop::sample::select(vec![AeroKind::FullCircle, AeroKind::SmallAngle]),
-        prop::sample::select(vec![AtmosphereKind::Ussa76, AtmosphereKind::Constant]),
-        number(1.225),
-    );
-    (rocket, initial, run, env).prop_map(|(r, i, u, e)| {
-        let mut inputs = Inputs::default();
-        let k = &mut inputs.rocket;
-        (
-            k.mass_kg,
-            k.radius_m,
-            k.height_m,
-            k.cp_cm_offset_m,
-            k.lift_slope_per_rad,
-        ) = (r.0, r.1, r.2, r.3, r.4);
-        (k.friction_drag, k.induced_drag_factor, k.inertia_kg_m2) = (r.5, r.6, r.7);
-        let n = &mut inputs.initial;
-        (
-            n.alpha_deg,
-            n.alpha_rate_deg_s,
-            n.speed_m_s,
-            n.flight_path_deg,
-            n.x_m,
-            n.altitude_m,
-        ) = i;
-        let s = &mut inputs.run;
-        (s.duration_s, s.output_step_s, s.model, s.root, s.solver) = (u.0, u.1, u.2, u.3, u.4);
-        (s.rtol, s.atol, s.stop_at_ground) = (u.5, u.6, u.7);
-        (
-            inputs.aero.model,
-            inputs.atmosphere.model,
-            inputs.atmosphere.density_kg_m3,
-        ) = e;
-        inputs
+    (rocket, initial, numbers, choices(), number(1.225)).prop_map(|(r, i, u, c, rho)| {
+        let run = (u.0, u.1, c.0, c.1, c.2, u.2, u.3, u.4);
+        assemble((r, i, run, (c.3, c.4, rho)))
     })
 }
 
@@ -109,57 +113,19 @@ fn valid_inputs() -> impl Strategy<Value = Inputs> {
         -200.0..200.0f64,
         scaled(150.0, 1.5),
         -360.0..360.0f64,
+        -1e4..1e4f64,
         0.0..1e6f64,
     );
-    let run = (
+    let numbers = (
         1.0..400.0f64,
         scaled(1.0, 1.0),
         scaled(1e-7, 4.0),
         scaled(1e-10, 3.0),
         any::<bool>(),
     );
-    let choices = (
-        prop::sample::select(vec![ModelKind::Reduced, ModelKind::Direct]),
-        prop::sample::select(vec![Root::Plus, Root::Minus]),
-        prop::sample::select(vec![SolverKind::Dopri5, SolverKind::Rosenbrock23]),
-        prop::sample::select(vec![AeroKind::FullCircle, AeroKind::SmallAngle]),
-        prop::sample::select(vec![AtmosphereKind::Ussa76, AtmosphereKind::Constant]),
-        scaled(0.1, 3.0),
-    );
-    (rocket, initial, run, choices).prop_map(|(r, i, u, c)| {
-        let mut inputs = Inputs::default();
-        let k = &mut inputs.rocket;
-        (
-            k.mass_kg,
-            k.radius_m,
-            k.height_m,
-            k.cp_cm_offset_m,
-            k.lift_slope_per_rad,
-        ) = (r.0, r.1, r.2, r.3, r.4);
-        (k.friction_drag, k.induced_drag_factor, k.inertia_kg_m2) = (r.5, r.6, r.7);
-        let n = &mut inputs.initial;
-        (
-            n.alpha_deg,
-            n.alpha_rate_deg_s,
-            n.speed_m_s,
-            n.flight_path_deg,
-            n.altitude_m,
-        ) = i;
-        let s = &mut inputs.run;
-        (
-            s.duration_s,
-            s.output_step_s,
-            s.rtol,
-            s.atol,
-            s.stop_at_ground,
-        ) = u;
-        (s.model, s.root, s.solver) = (c.0, c.1, c.2);
-        (
-            inputs.aero.model,
-            inputs.atmosphere.model,
-            inputs.atmosphere.density_kg_m3,
-        ) = (c.3, c.4, c.5);
-        inputs
+    (rocket, initial, numbers, choices(), scaled(0.1, 3.0)).prop_map(|(r, i, u, c, rho)| {
+        let run = (u.0, u.1, c.0, c.1, c.2, u.2, u.3, u.4);
+        assemble((r, i, run, (c.3, c.4, rho)))
     })
 }
 
@@ -188,8 +154,7 @@ proptest! {
     #[test]
     fn valid_extremes_solve_or_fail_with_a_typed_error(inputs in valid_inputs()) {
         prop_assert!(tumble::preset::validate(&inputs).is_ok());
-        let result = tumble::sim::run_with_step_budget(&inputs, &AtomicBool::new(false), BUDGET);
-        match result {
+        match tumble::sim::run_with_step_budget(&inputs, &AtomicBool::new(false), BUDGET) {
             Ok(run) => assert_finite(&run)?,
             Err(e) => prop_assert!(matches!(e, tumble::sim::SimError::Solve(_)), "{e}"),
         }

@@ -2,7 +2,7 @@
 //! pendulum picture's predicted boundary drawn in, or the grid as JSON or CSV.
 
 use super::sweep::{progress, sweep_error};
-use super::{CliError, Format, emit, format::json, plot};
+use super::{CliError, Format, Shared, emit, format::json, plot};
 use serde::Serialize;
 use std::fmt::Write;
 use std::path::PathBuf;
@@ -36,14 +36,8 @@ pub struct MapArgs {
     /// Its values.
     #[arg(long, value_name = "VALUES", allow_hyphen_values = true)]
     pub ys: String,
-    /// Override a key of the base preset (repeatable).
-    #[arg(long = "set", value_name = "KEY=VALUE")]
-    pub set: Vec<String>,
-    #[arg(long, value_enum, default_value = "table")]
-    pub format: Format,
-    /// Write to this file instead of stdout.
-    #[arg(long, value_name = "FILE")]
-    pub out: Option<PathBuf>,
+    #[command(flatten)]
+    pub shared: Shared,
     /// Also draw the map to FILE.svg or FILE.png.
     #[arg(long, value_name = "FILE")]
     pub plot: Option<PathBuf>,
@@ -63,7 +57,7 @@ fn axis(
 }
 
 pub fn run(args: MapArgs) -> Result<(), CliError> {
-    let base = super::run::load_inputs(&args.preset, &args.set)?;
+    let base = super::run::load_inputs(&args.preset, &args.shared.set)?;
     let (xf, xs) = axis("--x", &args.x, "--xs", &args.xs)?;
     let (yf, ys) = axis("--y", &args.y, "--ys", &args.ys)?;
     if let Some(path) = &args.plot {
@@ -78,12 +72,12 @@ pub fn run(args: MapArgs) -> Result<(), CliError> {
         .map_err(|e| sweep_error("--xs/--ys", e))?
         .map_err(|_| CliError::Usage("the map was cancelled".into()))?;
     bar.finish_and_clear();
-    let text = match args.format {
+    let text = match args.shared.format {
         Format::Table => character_map(&base, (xf, yf), &grid),
         Format::Json => json(&JsonGrid::new(&grid)),
         Format::Csv => csv(&grid),
     };
-    emit(&text, args.out.as_deref())?;
+    emit(&text, args.shared.out.as_deref())?;
     if let Some(path) = &args.plot {
         let desc = |f: &Field| format!("{} ({}, {})", f.label, f.key, f.unit);
         plot::save(

@@ -10,6 +10,7 @@ mod sweep;
 mod sweep_rows;
 
 use clap::{Parser, Subcommand, ValueEnum};
+use std::path::PathBuf;
 use tumble::preset::InputError;
 use tumble::sim::SimError;
 
@@ -62,11 +63,25 @@ impl Default for TuiArgs {
     }
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, ValueEnum)]
 pub enum Format {
+    #[default]
     Table,
     Json,
     Csv,
+}
+
+/// The flags of every command that runs a preset.
+#[derive(Debug, Clone, Default, clap::Args)]
+pub struct Shared {
+    /// Override a preset key, e.g. --set rocket.mass_kg=5000 (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
+    #[arg(long, value_enum, default_value = "table")]
+    pub format: Format,
+    /// Write to this file instead of stdout (replaced whole, never half-written).
+    #[arg(long, value_name = "FILE")]
+    pub out: Option<PathBuf>,
 }
 
 /// Why a command failed, and so its exit code: 2 for bad input, 1 for a failed run.

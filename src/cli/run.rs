@@ -1,6 +1,6 @@
 //! `tumble run`: one run, printed as a summary table, a JSON object or the CSV time series.
 
-use super::{CliError, Format, emit, format};
+use super::{CliError, Format, Shared, emit, format};
 use std::path::PathBuf;
 use std::sync::atomic::AtomicBool;
 use tumble::preset;
@@ -10,29 +10,11 @@ pub struct RunArgs {
     /// An embedded preset name or a path to a preset file.
     #[arg(default_value = preset::DEFAULT_PRESET)]
     pub preset: String,
-    /// Override a preset key, e.g. --set rocket.mass_kg=5000 (repeatable).
-    #[arg(long = "set", value_name = "KEY=VALUE")]
-    pub set: Vec<String>,
-    #[arg(long, value_enum, default_value = "table")]
-    pub format: Format,
-    /// Write to this file instead of stdout.
-    #[arg(long, value_name = "FILE")]
-    pub out: Option<PathBuf>,
+    #[command(flatten)]
+    pub shared: Shared,
     /// Also draw the trajectory, α(t) and V(t) to FILE.svg or FILE.png.
     #[arg(long, value_name = "FILE")]
     pub plot: Option<PathBuf>,
-}
-
-impl Default for RunArgs {
-    fn default() -> Self {
-        Self {
-            preset: preset::DEFAULT_PRESET.into(),
-            set: Vec::new(),
-            format: Format::Table,
-            out: None,
-            plot: None,
-        }
-    }
 }
 
 /// Loads a preset and applies `--set` overrides: shared by every command that runs one.
@@ -43,17 +25,17 @@ pub fn load_inputs(name: &str, set: &[String]) -> Result<tumble::model::Inputs, 
 }
 
 pub fn run(args: RunArgs) -> Result<(), CliError> {
-    let inputs = load_inputs(&args.preset, &args.set)?;
+    let inputs = load_inputs(&args.preset, &args.shared.set)?;
     if let Some(path) = &args.plot {
         super::plot::check_path(path)?;
     }
     let result = tumble::sim::run(&inputs, &AtomicBool::new(false))?;
-    let text = match args.format {
+    let text = match args.shared.format {
         Format::Table => format::summary_table(&inputs, &result.summary),
         Format::Json => format::json(&result.summary),
         Format::Csv => format::time_series_csv(&result.samples),
     };
-    emit(&text, args.out.as_deref())?;
+    emit(&text, args.shared.out.as_deref())?;
     match &args.plot {
         Some(path) => super::plot::save(path, &super::plot::Curves::single(&inputs, &result)),
         None => Ok(()),

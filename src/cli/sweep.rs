@@ -1,7 +1,7 @@
 //! `tumble sweep`: one input over a list or a range of values, for one or more roots and
 //! formulations, on all cores; printed as a table, JSON or CSV in the order of the values.
 
-use super::{CliError, Format, emit, plot, sweep_rows};
+use super::{CliError, Format, Shared, emit, plot, sweep_rows};
 use indicatif::{ProgressBar, ProgressStyle};
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -40,14 +40,8 @@ pub struct SweepArgs {
     /// The formulations to run each value with (default: the preset's).
     #[arg(long, value_name = "reduced,direct")]
     pub models: Option<String>,
-    /// Override a key of the base preset, e.g. --set run.rtol=1e-10 (repeatable).
-    #[arg(long = "set", value_name = "KEY=VALUE")]
-    pub set: Vec<String>,
-    #[arg(long, value_enum, default_value = "table")]
-    pub format: Format,
-    /// Write to this file instead of stdout.
-    #[arg(long, value_name = "FILE")]
-    pub out: Option<PathBuf>,
+    #[command(flatten)]
+    pub shared: Shared,
     /// Also draw trajectories, α(t) and V(t) of every run to FILE.svg or FILE.png.
     #[arg(long, value_name = "FILE")]
     pub plot: Option<PathBuf>,
@@ -97,7 +91,7 @@ pub fn progress(total: usize) -> ProgressBar {
 }
 
 pub fn run(args: SweepArgs) -> Result<(), CliError> {
-    let base = super::run::load_inputs(&args.preset, &args.set)?;
+    let base = super::run::load_inputs(&args.preset, &args.shared.set)?;
     let field = sweep::numeric_field(&args.param).map_err(|e| sweep_error("--param", e))?;
     let values = match (&args.values, &args.range) {
         (Some(text), _) => sweep::parse_list(text).map_err(|e| sweep_error("--values", e))?,
@@ -137,12 +131,12 @@ pub fn run(args: SweepArgs) -> Result<(), CliError> {
     bar.finish_and_clear();
 
     let rows = sweep_rows::Rows::new(field, &base, &cases, results);
-    let text = match args.format {
+    let text = match args.shared.format {
         Format::Table => rows.table(),
         Format::Json => rows.json(),
         Format::Csv => rows.csv(),
     };
-    emit(&text, args.out.as_deref())?;
+    emit(&text, args.shared.out.as_deref())?;
     if let Some(path) = &args.plot {
         plot::save(path, &rows.figure())?;
     }
