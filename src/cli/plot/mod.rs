@@ -66,16 +66,19 @@ pub fn save(path: &Path, figure: &impl Figure) -> Result<(), CliError> {
         // report the missing font as a write error rather than panic.
         let _ = plotters::style::register_font(FAMILY, FontStyle::Normal, FONT);
     });
-    let result = match kind {
-        Kind::Svg => {
-            let root = SVGBackend::new(path, figure.size()).into_drawing_area();
-            figure.draw(&root).and_then(|()| Ok(root.present()?))
+    // Drawn into a temporary file and renamed, so an existing figure is replaced whole.
+    let result = tumble::preset::replace_file(path, |tmp| -> DrawResult {
+        match kind {
+            Kind::Svg => {
+                let root = SVGBackend::new(tmp, figure.size()).into_drawing_area();
+                figure.draw(&root).and_then(|()| Ok(root.present()?))
+            }
+            Kind::Png => {
+                let root = BitMapBackend::new(tmp, figure.size()).into_drawing_area();
+                figure.draw(&root).and_then(|()| Ok(root.present()?))
+            }
         }
-        Kind::Png => {
-            let root = BitMapBackend::new(path, figure.size()).into_drawing_area();
-            figure.draw(&root).and_then(|()| Ok(root.present()?))
-        }
-    };
+    });
     result.map_err(|e| CliError::Write {
         path: path.display().to_string(),
         reason: e.to_string(),
