@@ -39,7 +39,8 @@ fn each_row_is_exactly_what_run_gives_for_its_value() {
         "json",
     ]));
     let rows = rows.as_array().expect("an array");
-    assert_eq!(rows.len(), 12);
+    // Per value: reduced with each root, and direct (which has no root) once.
+    assert_eq!(rows.len(), 3 * 3);
     for row in rows {
         assert_eq!(row["param"], "initial.alpha_deg");
         let (value, root, model) = (&row["value"], &row["root"], &row["model"]);
@@ -61,8 +62,11 @@ fn each_row_is_exactly_what_run_gives_for_its_value() {
         assert_eq!(row["summary"]["root"], *root);
     }
     let values: Vec<f64> = rows.iter().map(|r| r["value"].as_f64().unwrap()).collect();
-    assert_eq!(values[..4], [85.0; 4], "value-major order");
-    assert_eq!(values[8..], [-115.0; 4]);
+    assert_eq!(
+        values,
+        [85.0, 85.0, 85.0, 5.0, 5.0, 5.0, -115.0, -115.0, -115.0],
+        "value-major order"
+    );
 }
 
 #[test]

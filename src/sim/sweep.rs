@@ -84,7 +84,7 @@ pub fn with_value(base: &Inputs, key: &str, value: f64) -> Result<Inputs, SweepE
 }
 
 /// Every case of a sweep, value-major then model then root, each validated before any runs.
-/// Empty `models` or `roots` mean the base's own.
+/// Empty `models` or `roots` mean the base's own; `direct`, which has no root, runs once.
 pub fn cases(
     base: &Inputs,
     key: &str,
@@ -102,7 +102,13 @@ pub fn cases(
     } else {
         roots
     };
-    let count = values.len() * models.len() * roots.len();
+    // The root only matters to `reduced`: `direct` runs once per value, under the first root.
+    let roots_of = |model: ModelKind| match model {
+        ModelKind::Reduced => roots,
+        ModelKind::Direct => &roots[..1],
+    };
+    let per_value: usize = models.iter().map(|&m| roots_of(m).len()).sum();
+    let count = values.len() * per_value;
     if count > MAX_RUNS {
         return Err(SweepError::TooMany {
             what: format!(
@@ -118,7 +124,7 @@ pub fn cases(
     for &value in values {
         let swept = with_value(base, key, value)?;
         for &model in models {
-            for &root in roots {
+            for &root in roots_of(model) {
                 let mut inputs = swept.clone();
                 inputs.run.model = model;
                 inputs.run.root = root;
