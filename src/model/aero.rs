@@ -38,7 +38,13 @@ pub struct Aero {
 impl Aero {
     #[inline]
     pub fn at(&self, alpha: f64) -> Coefficients {
-        self.at_on_branch(alpha, sign(alpha.sin()))
+        match self.kind {
+            AeroKind::FullCircle => {
+                let (s, c) = alpha.sin_cos();
+                self.full_circle(s, c, s.abs())
+            }
+            AeroKind::SmallAngle => self.small_angle(alpha),
+        }
     }
 
     /// The coefficients with |sin α| taken as `sin_sign`·sin α, where `sin_sign` is the sign
@@ -49,24 +55,32 @@ impl Aero {
         match self.kind {
             AeroKind::FullCircle => {
                 let (s, c) = alpha.sin_cos();
-                let half_sin_2a = s * c;
-                let lift = self.lift_slope * half_sin_2a;
-                let abs_s = sin_sign * s;
-                // Friction, induced (parabolic polar) and Rayleigh's flat-plate wake drag.
-                let drag = self.friction_drag
-                    + self.induced_drag_factor * lift * lift
-                    + 2.0 * PI * abs_s / (4.0 + PI * abs_s);
-                Coefficients {
-                    lift,
-                    moment: self.moment_slope * half_sin_2a,
-                    drag,
-                }
+                self.full_circle(s, c, sin_sign * s)
             }
-            AeroKind::SmallAngle => Coefficients {
-                lift: self.lift_slope * alpha,
-                moment: self.moment_slope * alpha,
-                drag: self.friction_drag,
-            },
+            AeroKind::SmallAngle => self.small_angle(alpha),
+        }
+    }
+
+    #[inline]
+    fn full_circle(&self, s: f64, c: f64, abs_s: f64) -> Coefficients {
+        let half_sin_2a = s * c;
+        let lift = self.lift_slope * half_sin_2a;
+        // Friction, induced (parabolic polar) and Rayleigh's flat-plate wake drag.
+        let drag = self.friction_drag
+            + self.induced_drag_factor * lift * lift
+            + 2.0 * PI * abs_s / (4.0 + PI * abs_s);
+        Coefficients {
+            lift,
+            moment: self.moment_slope * half_sin_2a,
+            drag,
+        }
+    }
+
+    fn small_angle(&self, alpha: f64) -> Coefficients {
+        Coefficients {
+            lift: self.lift_slope * alpha,
+            moment: self.moment_slope * alpha,
+            drag: self.friction_drag,
         }
     }
 

@@ -75,10 +75,9 @@ impl OdeSystem<6> for Reduced {
         // overshoots it.
         let q_rate = self.root
             * self.moment_sign
-            * (2.0 * self.eps_per_rho * rho).sqrt()
+            * (2.0 * self.eps_per_rho * rho * q.abs()).sqrt()
             * c.drag.abs()
-            * q
-            * q.abs().sqrt();
+            * q;
         let (sg, cg) = gamma.sin_cos();
         State6::from([
             alpha_rate,

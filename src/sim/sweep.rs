@@ -319,11 +319,19 @@ mod tests {
         )
         .unwrap();
         let order: Vec<_> = c.iter().map(|c| (c.value, c.model, c.root)).collect();
-        assert_eq!(order.len(), 8);
-        assert_eq!(order[1], (1.0, ModelKind::Reduced, Root::Minus));
-        assert_eq!(order[2], (1.0, ModelKind::Direct, Root::Plus));
-        assert_eq!(order[4].0, 2.0);
-        assert_eq!(c[5].inputs.initial.alpha_deg, 2.0);
-        assert_eq!(c[5].inputs.run.root, Root::Minus);
+        // `direct` has no root: it runs once per value, under the first root.
+        assert_eq!(
+            order,
+            [
+                (1.0, ModelKind::Reduced, Root::Plus),
+                (1.0, ModelKind::Reduced, Root::Minus),
+                (1.0, ModelKind::Direct, Root::Plus),
+                (2.0, ModelKind::Reduced, Root::Plus),
+                (2.0, ModelKind::Reduced, Root::Minus),
+                (2.0, ModelKind::Direct, Root::Plus),
+            ]
+        );
+        assert_eq!(c[4].inputs.initial.alpha_deg, 2.0);
+        assert_eq!(c[4].inputs.run.root, Root::Minus);
     }
 }

@@ -33,6 +33,7 @@ fn counts(direction: Direction, sign_after: f64) -> bool {
 /// The crossings on the step from `start` to `end`, in time order, up to and including the
 /// first that ends the step; `last_sign` (each event function's sign at `start`) is moved on
 /// past them.
+#[inline]
 pub fn crossings_on_step<const N: usize, S: OdeSystem<N>, D: DenseOutput<N>>(
     sys: &S,
     dense: &D,
