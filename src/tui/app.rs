@@ -3,6 +3,7 @@
 
 use super::anim::Anim;
 use super::line_edit::LineEdit;
+use super::sweep::Sweeps;
 use super::variant::{Overlay, Variant};
 use super::worker::{Job, Solved};
 use std::path::PathBuf;
@@ -86,6 +87,8 @@ pub struct App {
     pub failure: Option<String>,
     pub status: Option<Status>,
     pub anim: Option<Anim>,
+    /// The sweep view (`w`) and its background work.
+    pub sweep: Sweeps,
     pub ascii: bool,
     pub quit: bool,
     job: Option<Job>,
@@ -107,6 +110,7 @@ impl App {
             failure: None,
             status: None,
             anim: None,
+            sweep: Sweeps::default(),
             ascii,
             quit: false,
             job: None,
@@ -178,8 +182,7 @@ impl App {
         let field = self.selected_field();
         let text = match field.kind {
             Kind::Number { .. } | Kind::OptionalNumber { .. } => {
-                let Some(v) = fields::number(&self.inputs, field.key).or(self.derived(field))
-                else {
+                let Some(v) = self.value_of(field) else {
                     return self.complain(format!("{}: type a value first (Enter)", field.key));
                 };
                 let next = fields::nudge(field, v, dir as f64, times);
@@ -198,6 +201,11 @@ impl App {
             Kind::Text => return self.complain(format!("{}: press Enter to edit text", field.key)),
         };
         self.commit(field.key, &text);
+    }
+
+    /// A number field's value, or what it stands for when unset; `None` for other kinds.
+    pub fn value_of(&self, field: &Field) -> Option<f64> {
+        fields::number(&self.inputs, field.key).or(self.derived(field))
     }
 
     /// The value an unset optional number stands for (only the inertia has one).
@@ -260,7 +268,10 @@ impl App {
         self.request_solve();
     }
 
+    /// Called on every change of inputs or overlay: solves anew, and closes a sweep that no
+    /// longer describes the inputs.
     pub fn request_solve(&mut self) {
+        self.sweep.follow(&self.inputs);
         self.generation += 1;
         self.solving = true;
         self.job = Some(Job {

@@ -1,6 +1,8 @@
 //! The one event enum of the explorer and the thread that feeds terminal input into it.
+//! The solver worker and the sweep pool send on the same channel.
 //! The main loop blocks on the receiving end, so an idle explorer uses no CPU.
 
+use super::sweeper::Swept;
 use super::worker::Solved;
 use crossterm::event::{self as term, KeyEvent, KeyEventKind};
 use std::sync::mpsc::Sender;
@@ -10,6 +12,12 @@ pub enum Event {
     /// The terminal changed size; the next draw lays the screen out again.
     Resize,
     Solved(Solved),
+    /// Runs of the sweep of this generation finished so far.
+    SweepProgress {
+        generation: u64,
+        done: usize,
+    },
+    Swept(Swept),
 }
 
 /// Forwards key presses and resizes until the terminal or the receiver goes away.

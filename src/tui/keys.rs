@@ -4,6 +4,7 @@ use super::anim::{Anim, SCRUB_STEP_S};
 use super::app::{App, Mode, Shown};
 use super::files;
 use super::line_edit::LineEdit;
+use super::sweep;
 use super::variant::Overlay;
 use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 use std::path::{Path, PathBuf};
@@ -46,6 +47,9 @@ pub fn handle(app: &mut App, key: KeyEvent) {
 }
 
 fn normal(app: &mut App, key: KeyEvent) {
+    if app.sweep.view.is_some() && sweep_view(app, key.code) {
+        return;
+    }
     let shift = key.modifiers.contains(KeyModifiers::SHIFT);
     let times = if shift { BIG_NUDGE } else { 1 };
     match key.code {
@@ -63,6 +67,7 @@ fn normal(app: &mut App, key: KeyEvent) {
         KeyCode::PageUp => app.nudge(1, BIG_NUDGE),
         KeyCode::PageDown => app.nudge(-1, BIG_NUDGE),
         KeyCode::Char('u') => app.undo(),
+        KeyCode::Char('w') => sweep::start(app),
         KeyCode::Char('r') => app.switch_root(),
         KeyCode::Char('m') => app.cycle_model(),
         KeyCode::Char('b') => app.toggle_overlay(Overlay::Roots),
@@ -91,6 +96,21 @@ fn normal(app: &mut App, key: KeyEvent) {
         }
         _ => {}
     }
+}
+
+/// The sweep view takes the keys that pick a row and close it; the others work as usual,
+/// and an edit that changes what the table describes closes it.
+fn sweep_view(app: &mut App, code: KeyCode) -> bool {
+    match code {
+        KeyCode::Up | KeyCode::Char('k') => sweep::move_selection(app, -1),
+        KeyCode::Down | KeyCode::Char('j') => sweep::move_selection(app, 1),
+        KeyCode::Home => sweep::move_selection(app, isize::MIN / 2),
+        KeyCode::End => sweep::move_selection(app, isize::MAX / 2),
+        KeyCode::Enter => sweep::pick(app),
+        KeyCode::Esc => sweep::close(app),
+        _ => return false,
+    }
+    true
 }
 
 fn primary(app: &App) -> Option<&tumble::sim::Run> {

@@ -1,7 +1,7 @@
 //! The terminal explorer: tune a falling body's parameters and watch it fall (issue 3).
 //!
 //! One event channel feeds the loop: keys and resizes from the input thread, results from
-//! the solver thread. The loop blocks on it, so an idle explorer uses no CPU; it wakes on a
+//! the solver thread, progress and results of a sweep (`w`) from the sweep pool. The loop blocks on it, so an idle explorer uses no CPU; it wakes on a
 //! timer only while an animation plays.
 
 pub mod anim;
@@ -11,6 +11,8 @@ mod files;
 pub mod keys;
 mod line_edit;
 pub mod render;
+pub mod sweep;
+pub mod sweeper;
 mod terminal;
 mod values;
 pub mod variant;
@@ -25,6 +27,7 @@ use event::Event;
 use std::sync::Arc;
 use std::sync::mpsc::{self, Receiver, RecvTimeoutError};
 use std::time::{Duration, Instant};
+use sweeper::Sweeper;
 use worker::Worker;
 
 /// Animation frames, about 30 per second.
@@ -36,10 +39,11 @@ pub fn open(args: TuiArgs) -> Result<(), CliError> {
     let mut app = App::new(inputs, &args.preset, args.ascii);
     let (events, inbox) = mpsc::channel();
     let mut worker = Worker::spawn(Arc::new(tumble::sim::run), events.clone());
+    let sweeper = Sweeper::new(events.clone());
     let mut session = terminal::Session::enter()
         .map_err(|e| CliError::Usage(format!("cannot open the terminal: {e}")))?;
     event::spawn_input_thread(events);
-    run_loop(&mut session.terminal, &mut app, &inbox, &mut worker)
+    run_loop(&mut session.terminal, &mut app, &inbox, &mut worker, &sweeper)
         .map_err(|e| CliError::Usage(format!("terminal error: {e}")))
 }
 
@@ -48,11 +52,15 @@ fn run_loop(
     app: &mut App,
     inbox: &Receiver<Event>,
     worker: &mut Worker,
+    sweeper: &Sweeper,
 ) -> std::io::Result<()> {
     let mut last_tick = Instant::now();
     while !app.quit {
         if let Some(job) = app.take_job() {
             worker.submit(job);
+        }
+        if let Some(job) = app.sweep.take_job() {
+            sweeper.submit(job);
         }
         terminal.draw(|frame| render::draw(frame, app))?;
         let playing = app.anim.is_some_and(|a| a.playing);
@@ -78,6 +86,12 @@ fn run_loop(
             Some(Event::Key(key)) => keys::handle(app, key),
             Some(Event::Solved(solved)) => {
                 app.accept(solved);
+            }
+            Some(Event::SweepProgress { generation, done }) => {
+                app.sweep.progress(generation, done);
+            }
+            Some(Event::Swept(swept)) => {
+                app.sweep.accept(swept);
             }
             Some(Event::Resize) | None => {}
         }

@@ -50,7 +50,7 @@ fn leave() {
 }
 
 /// Panics on the UI side restore the terminal before the message is printed, so it stays
-/// readable. The solver thread's panics are caught and shown as a failed run instead, so
+/// readable. The solver threads' panics are caught and shown as a failed run instead, so
 /// they leave the screen alone.
 fn install_panic_hook() {
     let previous = std::panic::take_hook();

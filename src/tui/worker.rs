@@ -13,8 +13,8 @@ use std::time::{Duration, Instant};
 use tumble::model::Inputs;
 use tumble::sim::{Run, SimError};
 
-/// The solver thread's name; the panic hook leaves the terminal alone for panics on it,
-/// since the worker catches them and reports them as a failed run.
+/// The solver threads' name (this worker's and the sweep pool's); the panic hook leaves the
+/// terminal alone for panics on them, since both catch them and report a failed run.
 pub const THREAD_NAME: &str = "tumble-solver";
 
 pub type SolveFn = dyn Fn(&Inputs, &AtomicBool) -> Result<Run, SimError> + Send + Sync;
@@ -134,7 +134,7 @@ pub fn solve_job(job: &Job, cancel: &AtomicBool, solve: &SolveFn) -> Option<Solv
     })
 }
 
-fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
+pub fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
     if let Some(s) = payload.downcast_ref::<&str>() {
         (*s).to_string()
     } else if let Some(s) = payload.downcast_ref::<String>() {

@@ -1,0 +1,124 @@
+//! The sweep's background side: the runs of one sweep go to [`sweep::run_all`] on a pool of
+//! solver threads, report progress as they finish, and stop at the flag the sweep view owns.
+//! A cancelled sweep sends no result; the view drops results of any generation but its own.
+
+use super::event::Event;
+use super::worker::{self, panic_text};
+use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::sync::Arc;
+use std::sync::atomic::AtomicBool;
+use std::sync::mpsc::Sender;
+use std::time::{Duration, Instant};
+use tumble::model::Inputs;
+use tumble::sim::Run;
+use tumble::sim::sweep::{self, Control};
+
+/// The runs of one sweep, one per value, in the order of the values.
+#[derive(Debug, Clone)]
+pub struct SweepJob {
+    pub generation: u64,
+    pub runs: Vec<Inputs>,
+    /// Raised when the view closes or a newer sweep replaces it.
+    pub cancel: Arc<AtomicBool>,
+}
+
+/// A finished sweep: one outcome per value, or why the whole sweep failed.
+#[derive(Debug, Clone)]
+pub struct Swept {
+    pub generation: u64,
+    pub rows: Result<Vec<Result<Run, String>>, String>,
+    pub elapsed: Duration,
+}
+
+/// Runs `job`, calling `progress` with the number of runs finished so far; `None` once
+/// cancelled.
+pub fn sweep_job(job: &SweepJob, progress: &(dyn Fn(usize) + Sync)) -> Option<Swept> {
+    let start = Instant::now();
+    let control = Control {
+        cancel: &job.cancel,
+        on_done: progress,
+    };
+    let outcome = catch_unwind(AssertUnwindSafe(|| {
+        sweep::run_all(&job.runs, &control, |run| run)
+    }));
+    let rows = match outcome {
+        Ok(Err(sweep::Cancelled)) => return None,
+        Ok(Ok(rows)) => Ok(rows
+            .into_iter()
+            .map(|r| r.map_err(|e| e.to_string()))
+            .collect()),
+        Err(payload) => Err(format!("the solver panicked: {}", panic_text(&*payload))),
+    };
+    Some(Swept {
+        generation: job.generation,
+        rows,
+        elapsed: start.elapsed(),
+    })
+}
+
+/// Hands sweeps to their own thread pool, so the single-run worker stays free. The pool's
+/// threads carry the solver's name: the panic hook leaves the screen alone for them.
+pub struct Sweeper {
+    pool: rayon::ThreadPool,
+    events: Sender<Event>,
+}
+
+impl Sweeper {
+    pub fn new(events: Sender<Event>) -> Self {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .thread_name(|_| worker::THREAD_NAME.into())
+            .build()
+            .expect("start the sweep threads");
+        Self { pool, events }
+    }
+
+    pub fn submit(&self, job: SweepJob) {
+        let events = self.events.clone();
+        self.pool.spawn(move || {
+            let generation = job.generation;
+            let progress = |done| {
+                let _ = events.send(Event::SweepProgress { generation, done });
+            };
+            if let Some(swept) = sweep_job(&job, &progress) {
+                let _ = events.send(Event::Swept(swept));
+            }
+        });
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::sync::atomic::{AtomicUsize, Ordering};
+
+    fn job(runs: Vec<Inputs>) -> SweepJob {
+        SweepJob {
+            generation: 7,
+            runs,
+            cancel: Arc::default(),
+        }
+    }
+
+    #[test]
+    fn every_run_reports_progress_and_a_failed_run_is_a_row() {
+        let mut bad = Inputs::default();
+        bad.rocket.mass_kg = -1.0;
+        let count = AtomicUsize::new(0);
+        let swept = sweep_job(&job(vec![Inputs::default(), bad]), &|_| {
+            count.fetch_add(1, Ordering::SeqCst);
+        })
+        .unwrap();
+        assert_eq!(count.load(Ordering::SeqCst), 2);
+        assert_eq!(swept.generation, 7);
+        let rows = swept.rows.unwrap();
+        assert!(rows[0].is_ok());
+        assert!(rows[1].as_ref().unwrap_err().contains("rocket.mass_kg"));
+    }
+
+    #[test]
+    fn a_raised_flag_gives_no_result() {
+        let job = job(vec![Inputs::default()]);
+        job.cancel.store(true, Ordering::SeqCst);
+        assert!(sweep_job(&job, &|_| {}).is_none());
+    }
+}
