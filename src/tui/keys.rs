@@ -47,8 +47,8 @@ pub fn handle(app: &mut App, key: KeyEvent) {
 }
 
 fn normal(app: &mut App, key: KeyEvent) {
-    if app.sweep.view.is_some() && sweep_view(app, key.code) {
-        return;
+    if app.sweep.view.is_some() {
+        return sweep_view(app, key.code);
     }
     let shift = key.modifiers.contains(KeyModifiers::SHIFT);
     let times = if shift { BIG_NUDGE } else { 1 };
@@ -98,9 +98,10 @@ fn normal(app: &mut App, key: KeyEvent) {
     }
 }
 
-/// The sweep view takes the keys that pick a row and close it; the others work as usual,
-/// and an edit that changes what the table describes closes it.
-fn sweep_view(app: &mut App, code: KeyCode) -> bool {
+/// The sweep view covers the panes, so it takes the keys: pick a row, set its value, undo,
+/// sweep again around the value, close. An undo that changes what the table describes
+/// closes it.
+fn sweep_view(app: &mut App, code: KeyCode) {
     match code {
         KeyCode::Up | KeyCode::Char('k') => sweep::move_selection(app, -1),
         KeyCode::Down | KeyCode::Char('j') => sweep::move_selection(app, 1),
@@ -108,9 +109,12 @@ fn sweep_view(app: &mut App, code: KeyCode) -> bool {
         KeyCode::End => sweep::move_selection(app, isize::MAX / 2),
         KeyCode::Enter => sweep::pick(app),
         KeyCode::Esc => sweep::close(app),
-        _ => return false,
+        KeyCode::Char('u') => app.undo(),
+        KeyCode::Char('w') => sweep::start(app),
+        KeyCode::Char('q') => app.quit = true,
+        KeyCode::Char('?') => app.mode = Mode::Help,
+        _ => app.say("in the sweep: ↑↓ pick · Enter sets the value · w sweeps again · Esc closes"),
     }
-    true
 }
 
 fn primary(app: &App) -> Option<&tumble::sim::Run> {

@@ -19,6 +19,8 @@ pub mod variant;
 pub mod worker;
 
 #[cfg(test)]
+mod sweep_tests;
+#[cfg(test)]
 mod tests;
 
 use crate::cli::{CliError, TuiArgs};
@@ -43,8 +45,14 @@ pub fn open(args: TuiArgs) -> Result<(), CliError> {
     let mut session = terminal::Session::enter()
         .map_err(|e| CliError::Usage(format!("cannot open the terminal: {e}")))?;
     event::spawn_input_thread(events);
-    run_loop(&mut session.terminal, &mut app, &inbox, &mut worker, &sweeper)
-        .map_err(|e| CliError::Usage(format!("terminal error: {e}")))
+    run_loop(
+        &mut session.terminal,
+        &mut app,
+        &inbox,
+        &mut worker,
+        &sweeper,
+    )
+    .map_err(|e| CliError::Usage(format!("terminal error: {e}")))
 }
 
 fn run_loop(

@@ -199,7 +199,10 @@ pub fn pick(app: &mut App) {
     }
     let note = if failed { "; its run failed" } else { "" };
     let shown = value_text(app, field);
-    app.say(format!("{} = {shown} from the sweep (u undoes){note}", field.key));
+    app.say(format!(
+        "{} = {shown} from the sweep (u undoes){note}",
+        field.key
+    ));
 }
 
 /// Esc: closes the view; a sweep still running is cancelled.

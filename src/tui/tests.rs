@@ -11,28 +11,28 @@ use std::sync::atomic::AtomicBool;
 use std::time::Duration;
 
 /// A fixed solve time, so that snapshots do not depend on the machine.
-const SOLVE_TIME: Duration = Duration::from_micros(1234);
+pub(super) const SOLVE_TIME: Duration = Duration::from_micros(1234);
 
-fn app_on(preset: &str) -> App {
+pub(super) fn app_on(preset: &str) -> App {
     let inputs = tumble::preset::load(preset).unwrap();
     App::new(inputs, preset, false)
 }
 
 /// Runs the pending job here, as the worker would, and hands the result to the app.
-fn finish_solve(app: &mut App) {
+pub(super) fn finish_solve(app: &mut App) {
     let job = app.take_job().expect("a job is pending");
     let mut solved = solve_job(&job, &AtomicBool::new(false), &tumble::sim::run).unwrap();
     solved.elapsed = SOLVE_TIME;
     assert!(app.accept(solved));
 }
 
-fn solved(preset: &str) -> App {
+pub(super) fn solved(preset: &str) -> App {
     let mut app = app_on(preset);
     finish_solve(&mut app);
     app
 }
 
-fn screen(app: &App, width: u16, height: u16) -> String {
+pub(super) fn screen(app: &App, width: u16, height: u16) -> String {
     let mut terminal = Terminal::new(TestBackend::new(width, height)).unwrap();
     terminal
         .draw(|frame| super::render::draw(frame, app))
@@ -40,18 +40,18 @@ fn screen(app: &App, width: u16, height: u16) -> String {
     terminal.backend().to_string()
 }
 
-fn key(code: KeyCode) -> KeyEvent {
+pub(super) fn key(code: KeyCode) -> KeyEvent {
     KeyEvent::new(code, KeyModifiers::NONE)
 }
 
-fn press(app: &mut App, keys: &str) {
+pub(super) fn press(app: &mut App, keys: &str) {
     for c in keys.chars() {
         handle(app, key(KeyCode::Char(c)));
     }
 }
 
 /// Selects a field by key, moving the way a user would.
-fn select(app: &mut App, field: &str) {
+pub(super) fn select(app: &mut App, field: &str) {
     for _ in 0..3 {
         for _ in 0..30 {
             if app.selected_field().key == field {
@@ -64,7 +64,7 @@ fn select(app: &mut App, field: &str) {
     panic!("no field {field}");
 }
 
-fn edit(app: &mut App, field: &str, text: &str) {
+pub(super) fn edit(app: &mut App, field: &str, text: &str) {
     select(app, field);
     handle(app, key(KeyCode::Enter));
     handle(

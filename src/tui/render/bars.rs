@@ -49,6 +49,15 @@ pub fn title(frame: &mut Frame, area: Rect, app: &App, look: Look) {
                 .add_modifier(Modifier::BOLD),
         ));
     }
+    if let Some(view) = app.sweep.view.as_ref().filter(|v| v.running()) {
+        spans.push(Span::styled(
+            format!(" ⟳ sweeping {}/{} ", view.done, view.values.len()),
+            Style::default()
+                .fg(Color::Black)
+                .bg(Color::Yellow)
+                .add_modifier(Modifier::BOLD),
+        ));
+    }
     if let Some(anim) = &app.anim {
         let state = if anim.playing { "playing" } else { "paused" };
         spans.push(Span::styled(
@@ -71,12 +80,20 @@ pub fn status(frame: &mut Frame, area: Rect, app: &App, look: Look) {
             format!(" {}", look.t(&s.text)),
             Style::default().fg(Color::Red).add_modifier(Modifier::BOLD),
         )),
-        Some(s) => Line::from(Span::styled(format!(" {}", look.t(&s.text)), Style::default().fg(Color::Green))),
-        None => Line::from(Span::styled(
-            look.t(" ? help · ↑↓ move · Enter edit · +/- nudge · u undo · r root · b both roots · m model · c compare · Space play · q quit")
-                .into_owned(),
-            look.dim(),
+        Some(s) => Line::from(Span::styled(
+            format!(" {}", look.t(&s.text)),
+            Style::default().fg(Color::Green),
         )),
+        None => Line::from(Span::styled(look.t(key_bar(app)).into_owned(), look.dim())),
     };
     frame.render_widget(Paragraph::new(line), area);
+}
+
+/// The keys that matter now, most used first: a narrow window shows the start.
+fn key_bar(app: &App) -> &'static str {
+    if app.sweep.view.is_some() {
+        " ↑↓ pick a row · Enter set the value · Esc close · u undo · w sweep again · ? help · q quit"
+    } else {
+        " ? help · ↑↓ move · Enter edit · +/- nudge · w sweep · u undo · r root · m model · b c overlay · Space play · q quit"
+    }
 }

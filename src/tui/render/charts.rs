@@ -17,7 +17,7 @@ const MARKS_PER_CURVE: usize = 12;
 const ATTITUDE_LENGTH_CELLS: f64 = 4.0;
 
 /// The samples drawn on the trajectory: down to the impact, not below the ground.
-fn above_ground(run: &Run) -> &[Sample] {
+pub(super) fn above_ground(run: &Run) -> &[Sample] {
     let end = match run.kinds.iter().position(|&k| k == PointKind::Impact) {
         Some(i) => i + 1,
         None => run

@@ -21,6 +21,7 @@ pub const KEYS: &[(&str, &str)] = &[
     ("m", "model: reduced/direct"),
     ("b", "both roots (minus *)"),
     ("c", "both models"),
+    ("w", "sweep the field around it"),
     ("", "Files"),
     ("p", "open a preset"),
     ("s", "save as a preset file"),
@@ -29,8 +30,9 @@ pub const KEYS: &[(&str, &str)] = &[
     ("Space", "play / pause the fall"),
     ("[ ]", "slower / faster"),
     ("← →", "scrub (Shift: 10 s)"),
-    ("Esc", "stop the animation"),
+    ("Esc", "stop animation or sweep"),
     ("", "Other"),
+    ("↑↓ Enter", "in a sweep: pick, set it"),
     ("?", "this help"),
     ("q  Ctrl-C", "quit"),
 ];

@@ -9,6 +9,8 @@ pub const MIN_HEIGHT: u16 = 16;
 
 pub struct Areas {
     pub title: Rect,
+    /// Everything between the bars; the sweep view takes it whole.
+    pub body: Rect,
     pub params: [Rect; 3],
     pub summary: Rect,
     pub trajectory: Rect,
@@ -47,6 +49,7 @@ pub fn areas(area: Rect, app: &App, summary_lines: u16, summary_columns: u16) ->
     };
     Areas {
         title,
+        body,
         params: param_panes(left, app),
         summary,
         trajectory,
@@ -99,4 +102,44 @@ fn param_panes(left: Rect, app: &App) -> [Rect; 3] {
     };
     let rects = Layout::vertical(constraints).split(left);
     [rects[0], rects[1], rects[2]]
+}
+
+/// The sweep view: its table on top, the overlaid curves below.
+pub struct SweepAreas {
+    pub table: Rect,
+    pub alpha: Rect,
+    /// Beside α(t) when the body is wide enough.
+    pub trajectory: Option<Rect>,
+}
+
+/// The charts under the sweep table keep at least this many rows.
+const SWEEP_CHART_MIN_HEIGHT: u16 = 7;
+/// From this width on, the trajectory sits beside α(t) under the sweep table.
+const SWEEP_TRAJECTORY_WIDTH: u16 = 100;
+
+/// `table_lines` is the room the table would like inside its border.
+pub fn sweep(body: Rect, table_lines: u16) -> SweepAreas {
+    let room = body
+        .height
+        .saturating_sub(SWEEP_CHART_MIN_HEIGHT)
+        .max(body.height / 2);
+    let [table, charts] = Layout::vertical([
+        Constraint::Length((table_lines + 2).min(room)),
+        Constraint::Fill(1),
+    ])
+    .areas(body);
+    if charts.width < SWEEP_TRAJECTORY_WIDTH {
+        return SweepAreas {
+            table,
+            alpha: charts,
+            trajectory: None,
+        };
+    }
+    let [alpha, trajectory] =
+        Layout::horizontal([Constraint::Percentage(50), Constraint::Percentage(50)]).areas(charts);
+    SweepAreas {
+        table,
+        alpha,
+        trajectory: Some(trajectory),
+    }
 }

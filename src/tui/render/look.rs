@@ -8,6 +8,23 @@ use std::borrow::Cow;
 /// The colour of each overlaid variant, in the order the overlay lists them.
 const SERIES: [Color; 2] = [Color::Cyan, Color::Magenta];
 
+/// The sweep's curves, one colour per row, from low values to high ones (cycling past
+/// eleven). The selected row is drawn in [`SELECTED`] on top of the others.
+const SWEEP: [Color; 11] = [
+    Color::Blue,
+    Color::LightBlue,
+    Color::Cyan,
+    Color::LightCyan,
+    Color::Green,
+    Color::LightGreen,
+    Color::Yellow,
+    Color::LightYellow,
+    Color::LightRed,
+    Color::Magenta,
+    Color::LightMagenta,
+];
+pub const SELECTED: Color = Color::White;
+
 pub const IMPACT: Color = Color::Red;
 pub const CURSOR: Color = Color::Yellow;
 
@@ -76,6 +93,10 @@ impl Look {
 
     pub fn series(&self, i: usize) -> Style {
         Style::default().fg(SERIES[i % SERIES.len()])
+    }
+
+    pub fn sweep_row(&self, i: usize) -> Style {
+        Style::default().fg(SWEEP[i % SWEEP.len()])
     }
 
     pub fn dim(&self) -> Style {

@@ -9,6 +9,7 @@ mod params;
 mod plot;
 mod popup;
 mod summary;
+mod sweep;
 
 use crate::tui::app::{App, Mode};
 use layout::{MIN_HEIGHT, MIN_WIDTH};
@@ -31,13 +32,17 @@ pub fn draw(frame: &mut Frame, app: &App) {
             summary::wanted_columns(app),
         );
         bars::title(frame, areas.title, app, look);
-        for (pane, rect) in areas.params.iter().enumerate() {
-            params::render(frame, *rect, app, look, pane);
+        if let Some(view) = &app.sweep.view {
+            sweep::render(frame, areas.body, app, view, look);
+        } else {
+            for (pane, rect) in areas.params.iter().enumerate() {
+                params::render(frame, *rect, app, look, pane);
+            }
+            summary::render(frame, areas.summary, app, look);
+            charts::trajectory(frame, areas.trajectory, app, look);
+            charts::alpha(frame, areas.alpha, app, look);
+            charts::speed(frame, areas.speed, app, look);
         }
-        summary::render(frame, areas.summary, app, look);
-        charts::trajectory(frame, areas.trajectory, app, look);
-        charts::alpha(frame, areas.alpha, app, look);
-        charts::speed(frame, areas.speed, app, look);
         bars::status(frame, areas.status, app, look);
         match &app.mode {
             Mode::Help => help::render(frame, area, look),

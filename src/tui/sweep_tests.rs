@@ -1,0 +1,232 @@
+//! The sweep view (`w`): its screens, its values, picking a row, and dropping superseded work.
+
+use super::app::App;
+use super::keys::handle;
+use super::sweep::{VALUES, values_around};
+use super::sweeper::{Swept, sweep_job};
+use super::tests::{SOLVE_TIME, key, press, screen, select, solved};
+use crossterm::event::KeyCode;
+use tumble::preset::fields;
+use tumble::sim::sweep::with_value;
+
+/// Runs the pending sweep here, as the pool would; `None` if it was not the one shown.
+fn run_sweep(app: &mut App) -> Swept {
+    let job = app.sweep.take_job().expect("a sweep is pending");
+    let mut swept = sweep_job(&job, &|_| {}).expect("not cancelled");
+    swept.elapsed = SOLVE_TIME;
+    swept
+}
+
+fn finish_sweep(app: &mut App) {
+    let swept = run_sweep(app);
+    assert!(app.sweep.accept(swept));
+}
+
+/// ariane5-frm swept over α₀ = 80…90°: it tumbles from about 81° on.
+fn alpha_swept() -> App {
+    let mut app = solved("ariane5-frm");
+    select(&mut app, "initial.alpha_deg");
+    press(&mut app, "w");
+    finish_sweep(&mut app);
+    app
+}
+
+fn kinds(app: &App) -> Vec<String> {
+    let view = app.sweep.view.as_ref().unwrap();
+    view.rows
+        .as_ref()
+        .unwrap()
+        .iter()
+        .map(|r| r.as_ref().unwrap().summary.mode.kind.label().to_string())
+        .collect()
+}
+
+#[test]
+fn screen_sweep_of_alpha_crosses_the_tumbling_threshold() {
+    let app = alpha_swept();
+    let kinds = kinds(&app);
+    assert_eq!(kinds.first().map(String::as_str), Some("OM"), "{kinds:?}");
+    assert_eq!(kinds.last().map(String::as_str), Some("FRM"), "{kinds:?}");
+    insta::assert_snapshot!(screen(&app, 120, 40));
+}
+
+#[test]
+fn screen_sweep_80x24() {
+    let mut app = alpha_swept();
+    handle(&mut app, key(KeyCode::Up));
+    insta::assert_snapshot!(screen(&app, 80, 24));
+}
+
+#[test]
+fn screen_sweep_in_progress() {
+    let mut app = solved("ariane5-frm");
+    select(&mut app, "rocket.mass_kg");
+    press(&mut app, "w");
+    let generation = app.sweep.view.as_ref().unwrap().generation;
+    assert!(app.sweep.progress(generation, 7));
+    assert!(
+        !app.sweep.progress(generation + 1, 9),
+        "another sweep's progress"
+    );
+    let text = screen(&app, 80, 24);
+    assert!(text.contains("sweeping rocket.mass_kg… 7/11"), "{text}");
+    insta::assert_snapshot!(text);
+}
+
+#[test]
+fn screen_sweep_ascii_is_plain_ascii() {
+    let mut app = alpha_swept();
+    app.ascii = true;
+    for size in [(120, 40), (80, 24)] {
+        let text = screen(&app, size.0, size.1);
+        let stray: Vec<char> = text.chars().filter(|c| !c.is_ascii()).collect();
+        assert!(stray.is_empty(), "non-ASCII {stray:?}\n{text}");
+    }
+}
+
+#[test]
+fn w_on_a_field_that_is_not_a_number_refuses_and_says_why() {
+    let mut app = solved("ariane5-frm");
+    select(&mut app, "run.model");
+    press(&mut app, "w");
+    let status = app.status.clone().unwrap();
+    assert!(status.error);
+    assert!(
+        status.text.contains("run.model: not a number"),
+        "{}",
+        status.text
+    );
+    assert!(app.sweep.view.is_none());
+    assert!(app.sweep.take_job().is_none());
+}
+
+#[test]
+fn the_values_step_around_the_value_and_obey_the_rules() {
+    let app = solved("ariane5-frm");
+    let field = |key| fields::find(key).unwrap();
+    let alpha = values_around(&app.inputs, field("initial.alpha_deg"), 85.0);
+    assert_eq!(alpha, (80..=90).map(f64::from).collect::<Vec<_>>());
+    // Multiplicative steps: a factor of 1.1 apart, 1.1⁵ either side.
+    let mass = values_around(&app.inputs, field("rocket.mass_kg"), 780_000.0);
+    assert_eq!(mass.len(), VALUES);
+    assert!((mass[0] * 1.1f64.powi(5) / 780_000.0 - 1.0).abs() < 1e-12);
+    assert!((mass[10] / 1.1f64.powi(5) / 780_000.0 - 1.0).abs() < 1e-12);
+    // C_D0 ≥ 0: the values below 0 give way to more above, and land on 0 exactly.
+    let drag = values_around(&app.inputs, field("rocket.friction_drag"), 0.02);
+    assert_eq!(drag.len(), VALUES);
+    assert_eq!(drag[0], 0.0);
+    assert!((drag[10] - 0.10).abs() < 1e-12, "{drag:?}");
+    // A rule that joins two keys: at most 1e6 output points over the run.
+    let mut long = app.inputs.clone();
+    long.run.duration_s = 1e5;
+    long.run.output_step_s = 0.4;
+    let step = values_around(&long, field("run.output_step_s"), 0.4);
+    assert_eq!(step.len(), VALUES);
+    for (key, values, inputs) in [
+        ("rocket.friction_drag", &drag, &app.inputs),
+        ("run.output_step_s", &step, &long),
+    ] {
+        for &v in values {
+            assert!(with_value(inputs, key, v).is_ok(), "{key} = {v}");
+        }
+    }
+    assert!(step[0] >= 0.1, "{step:?}");
+}
+
+#[test]
+fn enter_sets_the_selected_value_and_u_takes_it_back() {
+    let mut app = alpha_swept();
+    handle(&mut app, key(KeyCode::Down));
+    handle(&mut app, key(KeyCode::Down));
+    let before = app.generation;
+    handle(&mut app, key(KeyCode::Enter));
+    assert_eq!(app.inputs.initial.alpha_deg, 87.0);
+    assert_eq!(app.generation, before + 1, "the new value is solved");
+    assert!(app.sweep.view.is_some(), "the table still holds");
+    let status = app.status.clone().unwrap();
+    assert!(
+        status.text.contains("initial.alpha_deg = 87"),
+        "{}",
+        status.text
+    );
+    press(&mut app, "u");
+    assert_eq!(app.inputs.initial.alpha_deg, 85.0);
+    assert!(app.sweep.view.is_some());
+    handle(&mut app, key(KeyCode::Esc));
+    assert!(app.sweep.view.is_none());
+}
+
+#[test]
+fn picking_the_unset_inertia_makes_it_explicit_and_undo_unsets_it() {
+    let mut app = solved("ariane5-frm");
+    select(&mut app, "rocket.inertia_kg_m2");
+    press(&mut app, "w");
+    finish_sweep(&mut app);
+    handle(&mut app, key(KeyCode::End));
+    handle(&mut app, key(KeyCode::Enter));
+    let derived = app.inputs.rocket.inertia();
+    assert!(app.inputs.rocket.inertia_kg_m2.is_some());
+    assert!((app.inputs.rocket.inertia_kg_m2.unwrap() / derived - 1.0).abs() < 1e-12);
+    press(&mut app, "u");
+    assert_eq!(app.inputs.rocket.inertia_kg_m2, None);
+}
+
+#[test]
+fn a_sweep_superseded_by_an_edit_is_dropped() {
+    let mut app = solved("ariane5-frm");
+    select(&mut app, "initial.alpha_deg");
+    press(&mut app, "w");
+    let job = app.sweep.take_job().unwrap();
+    // Any edit of another field goes through the same path as the panes' edits.
+    app.set_field("rocket.mass_kg", "5000").unwrap();
+    assert!(app.sweep.view.is_none(), "the edit closed the sweep");
+    assert!(
+        job.cancel.load(std::sync::atomic::Ordering::SeqCst),
+        "and cancelled it"
+    );
+    let late = sweep_job(
+        &super::sweeper::SweepJob {
+            cancel: Default::default(),
+            ..job
+        },
+        &|_| {},
+    );
+    assert!(!app.sweep.accept(late.unwrap()), "its results never appear");
+    assert!(app.sweep.view.is_none());
+}
+
+#[test]
+fn a_newer_sweep_or_esc_drops_the_older_one() {
+    let mut app = solved("ariane5-frm");
+    select(&mut app, "initial.alpha_deg");
+    press(&mut app, "w");
+    let first = run_sweep(&mut app);
+    press(&mut app, "w");
+    assert!(!app.sweep.accept(first), "superseded by the second w");
+    let second = run_sweep(&mut app);
+    handle(&mut app, key(KeyCode::Esc));
+    assert!(app.status.clone().unwrap().text.contains("cancelled"));
+    assert!(!app.sweep.accept(second), "closed by Esc");
+}
+
+#[test]
+fn other_keys_in_the_sweep_say_how_to_leave_it() {
+    let mut app = alpha_swept();
+    press(&mut app, "+");
+    assert_eq!(app.inputs.initial.alpha_deg, 85.0);
+    assert!(app.status.clone().unwrap().text.contains("Esc closes"));
+    handle(&mut app, key(KeyCode::Tab));
+    assert_eq!(app.pane, 1, "no moving between panes behind the view");
+    assert_eq!(app.selected_field().key, "initial.alpha_deg");
+}
+
+#[test]
+fn a_failed_run_is_a_row_with_its_error() {
+    let mut app = alpha_swept();
+    let view = app.sweep.view.as_mut().unwrap();
+    view.rows.as_mut().unwrap()[3] = Err("the run diverged at t = 12.000 s".into());
+    view.selected = 3;
+    let text = screen(&app, 120, 40);
+    assert!(text.contains("✗ failed"), "{text}");
+    assert!(text.contains("the run diverged at t = 12.000 s"), "{text}");
+}
