@@ -77,7 +77,7 @@ fn tmux_works() -> bool {
 }
 
 #[test]
-fn the_explorer_solves_overlays_edits_and_quits_cleanly() {
+fn the_explorer_solves_overlays_edits_sweeps_and_quits_cleanly() {
     if !tmux_works() {
         eprintln!("skipped: tmux is not installed, so there is no pseudo-terminal to drive");
         return;
@@ -109,6 +109,16 @@ fn the_explorer_solves_overlays_edits_and_quits_cleanly() {
 
     tmux.keys(&["Enter", "C-u", "oops", "Enter"]);
     tmux.wait_for("not a number");
+
+    // w sweeps α₀ over 80…90° in the background; the row of 81° becomes the value.
+    tmux.keys(&["w"]);
+    tmux.wait_for("Sweep of initial.alpha_deg · 80 … 90 deg");
+    tmux.keys(&["Up", "Up", "Up", "Up", "Enter"]);
+    tmux.wait_for("initial.alpha_deg = 81 from the sweep");
+    tmux.keys(&["Escape"]);
+    let screen = tmux.wait_for("sweep closed");
+    let alpha = screen.lines().find(|l| l.contains("angle of attack"));
+    assert!(alpha.is_some_and(|l| l.contains(" 81 deg")), "{screen}");
 
     tmux.keys(&["q"]);
     let screen = tmux.wait_for("tumble-exit=");

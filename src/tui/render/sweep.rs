@@ -186,10 +186,14 @@ fn block(view: &SweepView, look: Look) -> Block<'static> {
         )
     } else {
         let (lo, hi) = (view.values[0], view.values[n - 1]);
-        let unit = view.field.unit;
+        let unit = if view.field.unit.is_empty() {
+            String::new()
+        } else {
+            format!(" {}", view.field.unit)
+        };
         Span::styled(
             format!(
-                " Sweep of {key} · {} … {} {unit} · {n} runs in {:.2} ms ",
+                " Sweep of {key} · {} … {}{unit} · {n} runs in {:.2} ms ",
                 compact(lo),
                 compact(hi),
                 view.elapsed.as_secs_f64() * 1e3
