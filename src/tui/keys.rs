@@ -105,8 +105,8 @@ fn sweep_view(app: &mut App, code: KeyCode) {
     match code {
         KeyCode::Up | KeyCode::Char('k') => sweep::move_selection(app, -1),
         KeyCode::Down | KeyCode::Char('j') => sweep::move_selection(app, 1),
-        KeyCode::Home => sweep::move_selection(app, isize::MIN / 2),
-        KeyCode::End => sweep::move_selection(app, isize::MAX / 2),
+        KeyCode::Home => sweep::move_selection(app, -(sweep::VALUES as isize)),
+        KeyCode::End => sweep::move_selection(app, sweep::VALUES as isize),
         KeyCode::Enter => sweep::pick(app),
         KeyCode::Esc => sweep::close(app),
         KeyCode::Char('u') => app.undo(),

@@ -109,18 +109,8 @@ fn table(frame: &mut Frame, area: Rect, app: &App, view: &SweepView, look: Look)
         .map(|s| width(s))
         .max()
         .unwrap_or(0);
-    // The columns that fit, in priority order, then shown in the table's own order.
     let room = area.width.saturating_sub(2 + width(&look.t(SELECTED_MARK)));
-    let mut used = value_width;
-    let mut shown: Vec<(usize, u16)> = Vec::new();
-    for c in PRIORITY {
-        let w = column_width(c);
-        if used + SPACING + w <= room {
-            used += SPACING + w;
-            shown.push((c, w));
-        }
-    }
-    shown.sort_unstable();
+    let shown = fitting(room.saturating_sub(value_width), column_width);
 
     let cell_style = |c: usize, r: usize| match view.outcome(r) {
         Some(Err(_)) => Style::default().fg(Color::Red),
@@ -165,6 +155,22 @@ fn table(frame: &mut Frame, area: Rect, app: &App, view: &SweepView, look: Look)
         .block(block(view, look));
     let mut state = TableState::default().with_selected(Some(view.selected));
     frame.render_stateful_widget(table, area, &mut state);
+}
+
+/// The columns that fit in `room` beside the value, taken in [`PRIORITY`] order and
+/// returned in the table's own order, each with its width.
+fn fitting(room: u16, column_width: impl Fn(usize) -> u16) -> Vec<(usize, u16)> {
+    let mut used = 0;
+    let mut shown = Vec::new();
+    for c in PRIORITY {
+        let w = column_width(c);
+        if used + SPACING + w <= room {
+            used += SPACING + w;
+            shown.push((c, w));
+        }
+    }
+    shown.sort_unstable();
+    shown
 }
 
 /// The title says what was swept and how long it took (or how far it got); the bottom
