@@ -4,6 +4,7 @@ use super::anim::{Anim, SCRUB_STEP_S};
 use super::app::{App, Mode, Shown};
 use super::files;
 use super::line_edit::LineEdit;
+use super::sweep;
 use super::variant::Overlay;
 use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 use std::path::{Path, PathBuf};
@@ -46,6 +47,9 @@ pub fn handle(app: &mut App, key: KeyEvent) {
 }
 
 fn normal(app: &mut App, key: KeyEvent) {
+    if app.sweep.view.is_some() {
+        return sweep_view(app, key.code);
+    }
     let shift = key.modifiers.contains(KeyModifiers::SHIFT);
     let times = if shift { BIG_NUDGE } else { 1 };
     match key.code {
@@ -63,6 +67,7 @@ fn normal(app: &mut App, key: KeyEvent) {
         KeyCode::PageUp => app.nudge(1, BIG_NUDGE),
         KeyCode::PageDown => app.nudge(-1, BIG_NUDGE),
         KeyCode::Char('u') => app.undo(),
+        KeyCode::Char('w') => sweep::start(app),
         KeyCode::Char('r') => app.switch_root(),
         KeyCode::Char('m') => app.cycle_model(),
         KeyCode::Char('b') => app.toggle_overlay(Overlay::Roots),
@@ -90,6 +95,25 @@ fn normal(app: &mut App, key: KeyEvent) {
             app.status = None;
         }
         _ => {}
+    }
+}
+
+/// The sweep view covers the panes, so it takes the keys: pick a row, set its value, undo,
+/// sweep again around the value, close. An undo that changes what the table describes
+/// closes it.
+fn sweep_view(app: &mut App, code: KeyCode) {
+    match code {
+        KeyCode::Up | KeyCode::Char('k') => sweep::move_selection(app, -1),
+        KeyCode::Down | KeyCode::Char('j') => sweep::move_selection(app, 1),
+        KeyCode::Home => sweep::move_selection(app, -(sweep::VALUES as isize)),
+        KeyCode::End => sweep::move_selection(app, sweep::VALUES as isize),
+        KeyCode::Enter => sweep::pick(app),
+        KeyCode::Esc => sweep::close(app),
+        KeyCode::Char('u') => app.undo(),
+        KeyCode::Char('w') => sweep::start(app),
+        KeyCode::Char('q') => app.quit = true,
+        KeyCode::Char('?') => app.mode = Mode::Help,
+        _ => app.say("in the sweep: ↑↓ pick · Enter sets the value · w sweeps again · Esc closes"),
     }
 }
 
