@@ -1,7 +1,7 @@
 //! Trajectory, α(t) and V(t), one curve per run, overlaid with a legend: the figure of a run or
 //! of a sweep.
 
-use super::{DrawResult, Figure, font, span};
+use super::{DrawResult, Figure, draw_legend, font, span};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use tumble::model::formulation::Sample;
@@ -92,13 +92,7 @@ impl Curves<'_> {
             }
         }
         if legend && self.curves.iter().any(|c| !c.label.is_empty()) {
-            chart
-                .configure_series_labels()
-                .label_font(font(13))
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK)
-                .position(SeriesLabelPosition::UpperRight)
-                .draw()?;
+            draw_legend(&mut chart)?;
         }
         Ok(())
     }

@@ -1,7 +1,7 @@
 //! The mode map as a figure: one coloured cell per grid point and, over it, the boundary that
 //! the pendulum picture of MODEL.md §8 predicts.
 
-use super::{DrawResult, Figure, font};
+use super::{DrawResult, Figure, draw_legend, font};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use tumble::sim::map::Grid;
@@ -106,14 +106,7 @@ impl Figure for ModeMap<'_> {
             .draw_series(boundary.into_iter().map(|p| PathElement::new(p, line)))?
             .label("pendulum prediction (MODEL.md §8)")
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], line));
-        chart
-            .configure_series_labels()
-            .label_font(font(13))
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .position(SeriesLabelPosition::UpperRight)
-            .draw()?;
-        Ok(())
+        draw_legend(&mut chart)
     }
 }
 
