@@ -143,8 +143,45 @@ fn assert_finite(run: &tumble::sim::Run) -> Result<(), TestCaseError> {
         ];
         prop_assert!(values.iter().all(|v| v.is_finite()), "{s:?}");
     }
-    let json = serde_json::to_string(&run.summary).expect("serializes");
-    prop_assert!(!json.contains("NaN") && !json.contains("inf"), "{json}");
+    // Every number of the summary, the optional ones where present (JSON would print a NaN
+    // as null, so the struct is checked, not its text).
+    let sm = &run.summary;
+    let m = &sm.mode;
+    let optional = [
+        m.period_s,
+        m.centre_deg,
+        m.amplitude_deg,
+        m.alpha_rate_min_rad_s,
+        m.alpha_rate_max_rad_s,
+        m.transition_time_s,
+        sm.analytic.epsilon_bar,
+    ];
+    let impact = sm.impact.map_or([0.0; 4], |i| {
+        [i.time_s, i.x_m, i.speed_m_s, i.flight_path_deg]
+    });
+    let e = &sm.end;
+    let numbers = [
+        sm.alpha_acc_max_rad_s2,
+        sm.gamma_min_deg,
+        sm.gamma_max_deg,
+        e.time_s,
+        e.x_m,
+        e.altitude_m,
+        e.alpha_deg,
+        e.speed_m_s,
+    ];
+    let nu = [sm.analytic.nu_plus, sm.analytic.nu_minus]
+        .into_iter()
+        .flatten()
+        .flatten();
+    let all = numbers
+        .into_iter()
+        .chain(impact)
+        .chain(optional.into_iter().flatten())
+        .chain(nu);
+    for v in all {
+        prop_assert!(v.is_finite(), "{sm:?}");
+    }
     Ok(())
 }
 

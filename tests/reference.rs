@@ -59,6 +59,10 @@ const CASES: [Case; 11] = [
 ];
 
 fn check(solver: &str, rtol: &str) {
+    check_with(solver, rtol, "1e-10");
+}
+
+fn check_with(solver: &str, rtol: &str, atol: &str) {
     for case in &CASES {
         let inputs = preset_with(
             "ariane5-frm",
@@ -67,6 +71,7 @@ fn check(solver: &str, rtol: &str) {
                 ("initial.alpha_rate_deg_s", case.rate_deg_s),
                 ("run.solver", solver),
                 ("run.rtol", rtol),
+                ("run.atol", atol),
             ],
         );
         let m = run(&inputs).summary.mode;
@@ -114,13 +119,36 @@ fn rosenbrock23_reproduces_every_reference_case() {
 
 #[test]
 fn the_cases_hold_as_the_tolerance_is_tightened() {
-    // 82° and 80° sit on either side of the tumbling threshold (MODEL.md §8 note).
-    check("dopri5", "1e-11");
+    // 82° and 80° sit on either side of the tumbling threshold (MODEL.md §8 note). atol is
+    // tightened too: |α̇| ≤ 0.12 rad/s, so the default 1e-10 would govern α̇ alone.
+    check_with("dopri5", "1e-11", "1e-14");
+}
+
+#[test]
+fn a_loose_tolerance_still_finds_every_mode() {
+    // Long steps must not hide turning points: the step never exceeds two output steps.
+    for case in &CASES {
+        let inputs = preset_with(
+            "ariane5-frm",
+            &[
+                ("initial.alpha_deg", case.alpha_deg),
+                ("initial.alpha_rate_deg_s", case.rate_deg_s),
+                ("run.rtol", "1e-2"),
+            ],
+        );
+        assert_eq!(
+            run(&inputs).summary.mode.kind,
+            case.kind,
+            "α₀ = {}, α̇₀ = {}",
+            case.alpha_deg,
+            case.rate_deg_s
+        );
+    }
 }
 
 #[test]
 fn the_pendulum_picture_predicts_each_mode() {
-    // ½α̇₀² + ¼q₀C_Mα cos 2α₀ against the barrier −¼q₀C_Mα.
+    // ½α̇₀² + ¼q₀C_Mα cos 2α₀ against the barrier −¼q₀C_Mα (MODEL.md §8 note).
     for case in &CASES {
         let inputs = preset_with(
             "ariane5-frm",
@@ -129,14 +157,7 @@ fn the_pendulum_picture_predicts_each_mode() {
                 ("initial.alpha_rate_deg_s", case.rate_deg_s),
             ],
         );
-        let body = tumble::model::body::Body::new(&inputs);
-        let q0 = body.q(body.density(0.0, 0.0), inputs.initial.speed_m_s);
-        let cm = inputs.rocket.moment_slope();
-        let (a0, r0) = (
-            inputs.initial.alpha_deg.to_radians(),
-            inputs.initial.alpha_rate_deg_s.to_radians(),
-        );
-        let tumbles = 0.5 * r0 * r0 + 0.25 * q0 * cm * (2.0 * a0).cos() > -0.25 * q0 * cm;
+        let tumbles = tumble::sim::map::predicts_tumbling(&inputs);
         assert_eq!(
             tumbles,
             case.kind == ModeKind::FullRevolution,

@@ -81,8 +81,30 @@ fn a_solution_that_blows_up_ends_with_an_error_near_the_singularity() {
 }
 
 #[test]
-fn a_root_that_grows_without_bound_is_reported_as_diverged() {
-    // Straight up at 3 km/s in `reduced`: V = √(2Iq/(ρSl)) grows as the air thins.
+fn a_root_whose_q_grows_without_bound_is_diverged_by_the_rule_of_model_4_1() {
+    // Statically unstable (a > 0) with linear coefficients: C_M > 0 for good, so with root
+    // `plus` q̇ ∝ q^{3/2} > 0 throughout and q blows up in finite time (≈ 23 s here).
+    let inputs = preset_with(
+        "ariane5-om",
+        &[
+            ("aero.model", "small-angle"),
+            ("rocket.cp_cm_offset_m", "1.5"),
+            ("rocket.friction_drag", "20"),
+            ("atmosphere.model", "constant"),
+        ],
+    );
+    match tumble::sim::run(&inputs, &AtomicBool::new(false)) {
+        Err(SimError::Solve(SolveError::Diverged { t, reason })) => {
+            assert!(t > 10.0 && t < 25.0, "{t}");
+            assert!(reason.contains("q grew past 1e6 times q(0)"), "{reason}");
+        }
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
+fn a_reduced_run_whose_speed_runs_away_in_thin_air_is_diverged() {
+    // Straight up at 3 km/s: V = √(2Iq/(ρSl)) grows as ρ falls, which lifts the body faster.
     let inputs = preset_with(
         "ariane5-frm",
         &[
@@ -93,7 +115,7 @@ fn a_root_that_grows_without_bound_is_reported_as_diverged() {
     match tumble::sim::run(&inputs, &AtomicBool::new(false)) {
         Err(SimError::Solve(SolveError::Diverged { t, reason })) => {
             assert!(t > 0.0 && t < 20.0, "{t}");
-            assert!(reason.contains("V0"), "{reason}");
+            assert!(reason.contains("1e3 times V0"), "{reason}");
         }
         other => panic!("{other:?}"),
     }

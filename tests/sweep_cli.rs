@@ -232,3 +232,51 @@ fn a_failed_run_keeps_its_row_and_exits_1() {
     assert!(rows[1]["summary"].is_null());
     assert!(rows[1]["error"].as_str().unwrap().contains("diverged"));
 }
+
+/// Splits one CSV line into fields, honouring double quotes.
+fn csv_fields(line: &str) -> Vec<String> {
+    let (mut fields, mut field, mut quoted) = (Vec::new(), String::new(), false);
+    let mut chars = line.chars().peekable();
+    while let Some(c) = chars.next() {
+        match (c, quoted) {
+            ('"', true) if chars.peek() == Some(&'"') => {
+                field.push('"');
+                chars.next();
+            }
+            ('"', _) => quoted = !quoted,
+            (',', false) => fields.push(std::mem::take(&mut field)),
+            _ => field.push(c),
+        }
+    }
+    fields.push(field);
+    fields
+}
+
+#[test]
+fn a_failed_row_keeps_every_column_and_puts_its_error_last() {
+    let out = tumble(&[
+        "sweep",
+        "--param",
+        "initial.speed_m_s",
+        "--values",
+        "150,3000",
+        "--set",
+        "initial.flight_path_deg=90",
+        "--format",
+        "csv",
+    ]);
+    assert_eq!(out.status.code(), Some(1), "one run diverges");
+    let text = String::from_utf8_lossy(&out.stdout);
+    let rows: Vec<Vec<String>> = text.lines().map(csv_fields).collect();
+    assert_eq!(rows.len(), 3);
+    let width = rows[0].len();
+    assert!(rows.iter().all(|r| r.len() == width), "{rows:?}");
+    assert_eq!(rows[0].last().map(String::as_str), Some("error"));
+    assert!(rows[1].last().is_some_and(String::is_empty));
+    assert!(
+        rows[2].last().is_some_and(|e| e.contains("diverged")),
+        "{:?}",
+        rows[2]
+    );
+    assert!(rows[2][4..width - 1].iter().all(String::is_empty));
+}

@@ -56,10 +56,9 @@ fn check(label: &str, mode: &FallMode, expect: &Expect) {
                     mode.alpha_rate_min_rad_s.unwrap(),
                     mode.alpha_rate_max_rad_s.unwrap(),
                 );
-                assert!(
-                    (l - lo).abs() <= 1e-3 && (h - hi).abs() <= 1e-3,
-                    "{label}: α̇ {l} … {h}"
-                );
+                // Within 5 % of the table's rounded ends, as the reference tests ask.
+                let close = |x: f64, want: f64| (x - want).abs() <= 0.05 * want.abs();
+                assert!(close(l, lo) && close(h, hi), "{label}: α̇ {l} … {h}");
             }
         }
     }

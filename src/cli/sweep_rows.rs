@@ -218,7 +218,8 @@ impl<'a> Rows<'a> {
                         format_number(s.end.altitude_m),
                     )
                 }
-                Err(e) => writeln!(out, "{head}{}{}", ",".repeat(17), csv_field(&e.to_string())),
+                // Seventeen empty summary fields, then the error in the last column.
+                Err(e) => writeln!(out, "{head}{}{}", ",".repeat(18), csv_field(&e.to_string())),
             };
         }
         out

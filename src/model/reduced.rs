@@ -8,7 +8,9 @@ use super::formulation::{
 use super::inputs::Root;
 use crate::solver::{EventSpec, OdeSystem, sign};
 
-/// Divergence thresholds of MODEL.md §4.1: q a millionfold, so V a thousandfold.
+/// Divergence thresholds of MODEL.md §4.1: q a millionfold, "the speed a thousandfold". The
+/// two are the same only at constant density: V = √(2Iq/(ρSl)) can also run away while q stays
+/// bounded, when the body climbs into thin air, so both are checked.
 const Q_GROWTH_LIMIT: f64 = 1e6;
 const SPEED_GROWTH_LIMIT: f64 = 1e3;
 

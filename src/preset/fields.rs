@@ -170,7 +170,7 @@ fields! {
     "run.duration_s" => run.duration_s: Number(Rule::Positive { max: 1e5 }, Step::Add(10.0)), Run, "s", "duration";
     "run.output_step_s" => run.output_step_s: Number(Rule::Positive { max: 1e5 }, Step::Times(2.0)), Run, "s", "output step";
     "run.rtol" => run.rtol: Number(Rule::Between { min: 1e-13, max: 0.1 }, Step::Times(10.0)), Run, "", "relative tolerance";
-    "run.atol" => run.atol: Number(Rule::Between { min: 1e-300, max: 1.0 }, Step::Times(10.0)), Run, "", "absolute tolerance";
+    "run.atol" => run.atol: Number(Rule::Between { min: 1e-20, max: 1.0 }, Step::Times(10.0)), Run, "", "absolute tolerance";
     "run.stop_at_ground" => run.stop_at_ground: Flag, Run, "", "stop at ground";
     "aero.model" => aero.model: Choice(&["full-circle", "small-angle"]), Run, "", "coefficients";
     "atmosphere.model" => atmosphere.model: Choice(&["ussa76", "constant"]), Run, "", "atmosphere";

@@ -90,8 +90,12 @@ fn solve<F: Formulation>(
     budget: u64,
 ) -> Result<Run, SimError> {
     let r = &inputs.run;
+    // No step is longer than two output steps: two zeros of α̇ or C_M inside one step would
+    // cancel out unseen, and a loose tolerance would then misread the fall mode (at rtol 1e-2
+    // the 85° case took 7-s steps and came out OM). At rtol 1e-8 the cap never binds.
     let opts = Options {
         max_steps: budget,
+        max_step: 2.0 * r.output_step_s,
         ..Options::adaptive(r.rtol, r.atol)
     };
     let mut recorder = Recorder::new(r.output_step_s, r.duration_s);

@@ -95,6 +95,9 @@ where
     let mut stats = Stats::default();
     let (mut t, mut y) = start;
     method.reset(sys, t, &y, &mut stats.rhs_evals);
+    if !method.derivative().iter().all(|v| v.is_finite()) {
+        return Err(SolveError::NonFinite { t });
+    }
     let n_events = sys.events().len();
     let mut last_sign: Vec<f64> = (0..n_events).map(|i| sign(sys.event(i, t, &y))).collect();
 
@@ -125,7 +128,8 @@ where
                 steps: opts.max_steps,
             });
         }
-        if h <= 16.0 * f64::EPSILON * t.abs().max(1.0) {
+        // Relative to t, as in DOPRI5: near t = 0 a tiny first step is legitimate.
+        if h.is_nan() || h <= 16.0 * f64::EPSILON * t.abs() {
             return Err(SolveError::StepSizeUnderflow { t, h });
         }
         // As in DOPRI5: stretch the step to the end rather than leave a sliver after it.
@@ -202,6 +206,9 @@ where
         }
         if cut.is_some() {
             method.reset(sys, t, &y, &mut stats.rhs_evals);
+            if !method.derivative().iter().all(|v| v.is_finite()) {
+                return Err(SolveError::NonFinite { t });
+            }
         } else {
             method.accept();
         }
