@@ -221,6 +221,23 @@ fn bad_input_exits_2_with_one_line_naming_the_key() {
         (&["atmosphere", "--altitudes-m", "2000000"], "--altitudes-m"),
         (&["atmosphere", "--altitudes-m", "-1"], "--altitudes-m"),
         (&["atmosphere", "--altitudes-m", "high"], "--altitudes-m"),
+        (&["run", "--format", "xml"], "--format"),
+        (&["run", "--bogus"], "--bogus"),
+        (&["sweep"], "--param"),
+        (
+            &[
+                "map",
+                "--x",
+                "initial.alpha_deg",
+                "--xs",
+                "0,1",
+                "--y",
+                "initial.alpha_deg",
+                "--ys",
+                "0,1",
+            ],
+            "--y",
+        ),
     ];
     for (args, names) in cases {
         let out = tumble(args);

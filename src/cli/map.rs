@@ -60,6 +60,12 @@ pub fn run(args: MapArgs) -> Result<(), CliError> {
     let base = super::run::load_inputs(&args.preset, &args.shared.set)?;
     let (xf, xs) = axis("--x", &args.x, "--xs", &args.xs)?;
     let (yf, ys) = axis("--y", &args.y, "--ys", &args.ys)?;
+    if xf.key == yf.key {
+        return Err(CliError::Usage(format!(
+            "--y {}: the same key as --x; a map needs two different inputs",
+            yf.key
+        )));
+    }
     if let Some(path) = &args.plot {
         plot::check_path(path)?;
     }

@@ -126,9 +126,14 @@ pub fn emit(text: &str, out: Option<&std::path::Path>) -> Result<(), CliError> {
     match out {
         None => {
             use std::io::Write;
-            // A closed pipe (`| head`) is not an error worth reporting.
-            let _ = std::io::stdout().lock().write_all(text.as_bytes());
-            Ok(())
+            match std::io::stdout().lock().write_all(text.as_bytes()) {
+                // A closed pipe (`| head`) is the reader's choice, not an error.
+                Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(CliError::Write {
+                    path: "standard output".into(),
+                    reason: e.to_string(),
+                }),
+                _ => Ok(()),
+            }
         }
         Some(path) => tumble::preset::write_atomically(path, text).map_err(|e| CliError::Write {
             path: path.display().to_string(),

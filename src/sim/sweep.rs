@@ -199,7 +199,7 @@ pub fn parse_range(text: &str) -> Result<Vec<f64>, SweepError> {
     let intervals = ((stop - start) / step + 1e-3).floor();
     if intervals.is_nan() || intervals >= MAX_RUNS as f64 {
         return Err(bad(&format!(
-            "gives {:.0} values; at most {MAX_RUNS} fit in one sweep",
+            "gives {:.3e} values; at most {MAX_RUNS} fit in one sweep",
             intervals + 1.0
         )));
     }
