@@ -209,6 +209,13 @@ fn save(app: &mut App, name: &str) {
 }
 
 fn export(app: &mut App, name: &str) {
+    // The curves on screen may be an older run's: export only what matches the inputs.
+    if app.solving {
+        return app.complain("still solving the current inputs: export when the run is done");
+    }
+    if let Some(why) = &app.failure {
+        return app.complain(format!("the current inputs have no run to export: {why}"));
+    }
     let Some(run) = primary(app) else {
         return app.complain("nothing to export yet: no run has finished");
     };

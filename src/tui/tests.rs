@@ -358,6 +358,49 @@ fn export_writes_the_time_series_as_csv() {
     assert_eq!(csv.lines().count(), rows + 1);
 }
 
+/// Presses `e` and names a file; returns whether it was written.
+fn export_to(app: &mut App, path: &std::path::Path) -> bool {
+    press(app, "e");
+    handle(
+        app,
+        KeyEvent::new(KeyCode::Char('u'), KeyModifiers::CONTROL),
+    );
+    press(app, &path.display().to_string());
+    handle(app, key(KeyCode::Enter));
+    path.exists()
+}
+
+#[test]
+fn export_refuses_curves_that_no_longer_match_the_inputs() {
+    let path = std::env::temp_dir().join(format!("tumble-tui-stale-{}.csv", std::process::id()));
+    let mut app = solved("ariane5-om");
+    press(&mut app, "+");
+    assert!(!export_to(&mut app, &path), "exported while solving");
+    assert!(
+        app.status
+            .as_ref()
+            .is_some_and(|s| s.error && s.text.contains("still solving"))
+    );
+    let job = app.take_job().unwrap();
+    app.accept(Solved {
+        generation: job.generation,
+        outcomes: vec![(
+            job.runs[0].0,
+            Err("the run diverged at t = 12.000 s".into()),
+        )],
+        elapsed: SOLVE_TIME,
+    });
+    assert!(
+        !export_to(&mut app, &path),
+        "exported the last good run of other inputs"
+    );
+    assert!(
+        app.status
+            .as_ref()
+            .is_some_and(|s| s.text.contains("diverged"))
+    );
+}
+
 #[test]
 fn the_preset_list_opens_the_chosen_preset() {
     let mut app = solved("ariane5-frm");

@@ -92,7 +92,9 @@ pub fn trajectory(frame: &mut Frame, area: Rect, app: &App, look: Look) {
         return waiting(frame, area, "Trajectory", look, app);
     }
     let mut series = curves(app, look, |r| {
-        above_ground(r).iter().map(|s| (s.x, s.altitude)).collect()
+        plot::thin(above_ground(r))
+            .map(|s| (s.x, s.altitude))
+            .collect()
     });
     let drawn = runs.iter().flat_map(|r| above_ground(r));
     let x = plot::bounds(drawn.clone().map(|s| s.x), 0.05);
@@ -169,7 +171,7 @@ fn time_chart(
         return waiting(frame, area, title, look, app);
     }
     let mut series = curves(app, look, |r| {
-        r.samples.iter().map(|s| (s.t, value(s))).collect()
+        plot::thin(&r.samples).map(|s| (s.t, value(s))).collect()
     });
     let all = || runs.iter().flat_map(|r| r.samples.iter());
     let x = plot::bounds(all().map(|s| s.t), 0.0);

@@ -7,6 +7,7 @@ use ratatui::style::Style;
 use ratatui::symbols::Marker;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Axis, Block, Chart, Dataset, GraphType};
+use tumble::model::formulation::Sample;
 
 pub struct Series {
     pub points: Vec<(f64, f64)>,
@@ -79,6 +80,20 @@ pub fn draw(frame: &mut Frame, area: Rect, look: Look, axes: &Axes, series: &[Se
 }
 
 /// The smallest and largest of `values`, widened when they coincide.
+/// Most points one curve draws: far more than a Braille canvas has columns, and few enough
+/// that a run with a million samples still redraws at animation speed.
+const MAX_POINTS: usize = 2000;
+
+/// Evenly spaced samples of a curve, at most `MAX_POINTS`, always ending with the last.
+pub fn thin(samples: &[Sample]) -> impl Iterator<Item = &Sample> {
+    let step = samples.len().div_ceil(MAX_POINTS).max(1);
+    let last = samples.len().checked_sub(1).filter(|&l| l % step != 0);
+    samples
+        .iter()
+        .step_by(step)
+        .chain(last.map(|l| &samples[l]))
+}
+
 pub fn bounds(values: impl Iterator<Item = f64>, pad: f64) -> [f64; 2] {
     let (lo, hi) = values
         .filter(|v| v.is_finite())
@@ -106,5 +121,32 @@ pub fn tick(v: f64, span: f64) -> String {
         format!("{v:.1}")
     } else {
         format!("{v:.3}")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn thinning_keeps_short_curves_whole_and_long_ones_short_with_their_end() {
+        let samples: Vec<Sample> = (0..10)
+            .map(|k| Sample {
+                t: k as f64,
+                ..Sample::default()
+            })
+            .collect();
+        assert_eq!(thin(&samples).count(), 10);
+        let long: Vec<Sample> = (0..1_000_001)
+            .map(|k| Sample {
+                t: k as f64,
+                ..Sample::default()
+            })
+            .collect();
+        let kept: Vec<f64> = thin(&long).map(|s| s.t).collect();
+        assert!(kept.len() <= MAX_POINTS + 1, "{}", kept.len());
+        assert_eq!((kept[0], *kept.last().unwrap()), (0.0, 1_000_000.0));
+        assert!(kept.windows(2).all(|w| w[0] < w[1]));
+        assert!(thin(&[]).next().is_none());
     }
 }

@@ -285,7 +285,7 @@ fn alpha(frame: &mut Frame, area: Rect, view: &SweepView, look: Look) {
         .iter()
         .map(|&(r, run)| {
             let (style, marker) = curve_style(view, look, r);
-            Series::line(run.samples.iter().map(deg).collect(), style, marker)
+            Series::line(plot::thin(&run.samples).map(deg).collect(), style, marker)
         })
         .collect();
     let all = || runs.iter().flat_map(|(_, run)| run.samples.iter());
@@ -310,8 +310,7 @@ fn trajectory(frame: &mut Frame, area: Rect, view: &SweepView, look: Look) {
         .iter()
         .map(|&(r, run)| {
             let (style, marker) = curve_style(view, look, r);
-            let points = above_ground(run)
-                .iter()
+            let points = plot::thin(above_ground(run))
                 .map(|s| (s.x, s.altitude))
                 .collect();
             Series::line(points, style, marker)
