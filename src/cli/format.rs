@@ -3,6 +3,8 @@
 use std::fmt::Write;
 use tumble::model::formulation::Sample;
 use tumble::model::{Inputs, ModelKind};
+pub use tumble::preset::fields::choice_name as name;
+use tumble::sim::columns::opt;
 use tumble::sim::summary::Summary;
 
 pub fn json<T: serde::Serialize>(value: &T) -> String {
@@ -33,10 +35,6 @@ pub fn time_series_csv(samples: &[Sample]) -> String {
         );
     }
     out
-}
-
-fn opt(v: Option<f64>, digits: usize) -> String {
-    v.map_or_else(|| "–".into(), |v| format!("{v:.digits$}"))
 }
 
 /// The summary as aligned `label  value` lines.
@@ -132,12 +130,4 @@ pub fn display_width(s: &str) -> usize {
     s.chars()
         .filter(|c| !('\u{300}'..='\u{36f}').contains(c))
         .count()
-}
-
-/// The name serde gives an enum value (the same words a preset uses).
-pub fn name<T: serde::Serialize>(value: &T) -> String {
-    match serde_json::to_value(value) {
-        Ok(serde_json::Value::String(s)) => s,
-        _ => String::new(),
-    }
 }

@@ -72,7 +72,8 @@ fn csv_field(text: &str) -> String {
     }
 }
 
-fn opt(v: Option<f64>) -> String {
+/// A number for a CSV cell; an empty cell where it does not apply.
+fn cell(v: Option<f64>) -> String {
     v.map(format_number).unwrap_or_default()
 }
 
@@ -200,19 +201,19 @@ impl<'a> Rows<'a> {
                         out,
                         "{head},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},",
                         m.kind.label(),
-                        opt(m.period_s),
-                        opt(m.centre_deg),
-                        opt(m.amplitude_deg),
-                        opt(m.alpha_rate_min_rad_s),
-                        opt(m.alpha_rate_max_rad_s),
-                        opt(m.transition_time_s),
+                        cell(m.period_s),
+                        cell(m.centre_deg),
+                        cell(m.amplitude_deg),
+                        cell(m.alpha_rate_min_rad_s),
+                        cell(m.alpha_rate_max_rad_s),
+                        cell(m.transition_time_s),
                         format_number(s.alpha_acc_max_rad_s2),
                         format_number(s.gamma_min_deg),
                         format_number(s.gamma_max_deg),
-                        opt(i.map(|i| i.time_s)),
-                        opt(i.map(|i| i.x_m)),
-                        opt(i.map(|i| i.speed_m_s)),
-                        opt(i.map(|i| i.flight_path_deg)),
+                        cell(i.map(|i| i.time_s)),
+                        cell(i.map(|i| i.x_m)),
+                        cell(i.map(|i| i.speed_m_s)),
+                        cell(i.map(|i| i.flight_path_deg)),
                         format_number(s.end.time_s),
                         format_number(s.end.x_m),
                         format_number(s.end.altitude_m),

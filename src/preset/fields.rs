@@ -199,7 +199,8 @@ pub fn format_number(v: f64) -> String {
     }
 }
 
-fn choice_name<T: serde::Serialize>(value: &T) -> String {
+/// The name serde gives an enum value: the word a preset uses for it.
+pub fn choice_name<T: serde::Serialize>(value: &T) -> String {
     match serde_json::to_value(value) {
         Ok(serde_json::Value::String(s)) => s,
         _ => String::new(),

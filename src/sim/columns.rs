@@ -18,7 +18,8 @@ pub const HEADERS: [&str; 9] = [
 
 const NONE: &str = "–";
 
-fn opt(v: Option<f64>, digits: usize) -> String {
+/// `v` with `digits` decimals, or a dash where it does not apply.
+pub fn opt(v: Option<f64>, digits: usize) -> String {
     v.map_or_else(|| NONE.into(), |v| fixed(v, digits))
 }
 

@@ -44,11 +44,12 @@ pub struct Run {
 
 impl Run {
     pub fn impact(&self) -> Option<&Sample> {
-        self.kinds
-            .iter()
-            .position(|&k| k == PointKind::Impact)
-            .map(|i| &self.samples[i])
+        impact_index(&self.kinds).map(|i| &self.samples[i])
     }
+}
+
+fn impact_index(kinds: &[PointKind]) -> Option<usize> {
+    kinds.iter().position(|&k| k == PointKind::Impact)
 }
 
 /// Validates `inputs` and runs them; `cancel` is checked at every step.
@@ -140,10 +141,7 @@ fn solve<F: Formulation>(
     let fall_mode = mode::analyse(&samples, &turning);
     let body = sys.body();
     let analytic = Analytic::new(body, body.density(0.0, 0.0));
-    let impact = kinds
-        .iter()
-        .position(|&k| k == PointKind::Impact)
-        .map(|i| &samples[i]);
+    let impact = impact_index(&kinds).map(|i| &samples[i]);
     let summary = Summary::new(
         (r.model, r.root, r.solver),
         fall_mode,

@@ -9,6 +9,7 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Paragraph, Row, Table, Wrap};
 use std::time::Duration;
 use tumble::sim::Run;
+use tumble::sim::columns::opt;
 use tumble::sim::summary::Impact;
 
 /// Most important first: a short pane shows the top rows. Units go in the labels so that
@@ -48,10 +49,6 @@ pub fn wanted_lines(app: &App) -> u16 {
 pub fn wanted_columns(app: &App) -> u16 {
     let runs = app.shown.as_ref().map_or(1, |s| s.runs.len().max(1)) as u16;
     LABEL_WIDTH + runs * (VALUE_WIDTH + 1)
-}
-
-fn opt(v: Option<f64>, digits: usize) -> String {
-    v.map_or_else(|| "–".into(), |v| format!("{v:.digits$}"))
 }
 
 fn values(run: &Run) -> [String; LABELS.len()] {
