@@ -144,6 +144,16 @@ fn writing_replaces_a_file_whole_and_a_failed_write_keeps_the_old_one() {
         std::fs::read_to_string(&path).expect("reads"),
         "new contents"
     );
+    // A writer that fails half-way leaves the old file as it was, and no temporary file.
+    let failed = preset::replace_file(&path, |tmp| {
+        std::fs::write(tmp, "half")?;
+        Err(std::io::Error::other("disk full"))
+    });
+    assert!(failed.is_err());
+    assert_eq!(
+        std::fs::read_to_string(&path).expect("reads"),
+        "new contents"
+    );
     let blocked = dir.join("missing-folder").join("x.toml");
     assert!(preset::write_atomically(&blocked, "x").is_err());
     assert_eq!(

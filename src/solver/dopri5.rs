@@ -77,10 +77,6 @@ impl<const N: usize> DenseOutput<N> for Dopri5Dense<N> {
         self.t0
     }
 
-    fn t1(&self) -> f64 {
-        self.t0 + self.h
-    }
-
     #[inline]
     fn eval(&self, t: f64) -> State<N> {
         let s = (t - self.t0) / self.h;

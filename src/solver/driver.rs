@@ -46,7 +46,7 @@ impl Options {
 /// Receives the solution as it is computed.
 pub trait Observer<const N: usize> {
     /// The solution on `[dense.t0(), t_end]`. Called once or more per step, with `t_end`
-    /// growing up to `dense.t1()`, or to an event that cut the step short.
+    /// growing up to the step's end, or to an event that cut the step short.
     fn step<D: DenseOutput<N>>(&mut self, dense: &D, t_end: f64);
     fn event(&mut self, index: usize, t: f64, y: &State<N>);
 }

@@ -69,7 +69,6 @@ pub trait OdeSystem<const N: usize> {
 /// The solution between the two ends of the last accepted step.
 pub trait DenseOutput<const N: usize> {
     fn t0(&self) -> f64;
-    fn t1(&self) -> f64;
     fn eval(&self, t: f64) -> State<N>;
 }
 

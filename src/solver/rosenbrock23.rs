@@ -72,10 +72,6 @@ impl<const N: usize> DenseOutput<N> for Rosenbrock23Dense<N> {
         self.t0
     }
 
-    fn t1(&self) -> f64 {
-        self.t0 + self.h
-    }
-
     fn eval(&self, t: f64) -> State<N> {
         let s = (t - self.t0) / self.h;
         let w = 1.0 - 2.0 * D;
