@@ -271,3 +271,15 @@ fn a_diverged_run_exits_1_and_says_when_and_why() {
     );
     assert!(!err.contains("NaN") && out.stdout.is_empty());
 }
+
+#[test]
+fn the_explorer_without_a_terminal_says_so_and_writes_nothing() {
+    let out = tumble(&[]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(out.stdout.is_empty(), "no escape codes on a pipe");
+    assert!(
+        stderr(&out).contains("needs a terminal"),
+        "{}",
+        stderr(&out)
+    );
+}

@@ -26,6 +26,7 @@ mod tests;
 use crate::cli::{CliError, TuiArgs};
 use app::App;
 use event::Event;
+use std::io::IsTerminal;
 use std::sync::Arc;
 use std::sync::mpsc::{self, Receiver, RecvTimeoutError};
 use std::time::{Duration, Instant};
@@ -38,6 +39,12 @@ const FRAME: Duration = Duration::from_millis(33);
 pub fn open(args: TuiArgs) -> Result<(), CliError> {
     // A bad preset is reported like any command's bad input, before the screen changes.
     let inputs = tumble::preset::load(&args.preset)?;
+    if !(std::io::stdin().is_terminal() && std::io::stdout().is_terminal()) {
+        return Err(CliError::Usage(
+            "the explorer needs a terminal; for scripts use `tumble run` (see tumble --help)"
+                .into(),
+        ));
+    }
     let mut app = App::new(inputs, &args.preset, args.ascii);
     let (events, inbox) = mpsc::channel();
     let mut worker = Worker::spawn(Arc::new(tumble::sim::run), events.clone());
