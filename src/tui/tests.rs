@@ -339,25 +339,6 @@ fn save_writes_a_preset_that_loads_back_and_asks_before_overwriting() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
-#[test]
-fn export_writes_the_time_series_as_csv() {
-    let dir = std::env::temp_dir().join(format!("tumble-tui-export-{}", std::process::id()));
-    let path = dir.join("series.csv");
-    let mut app = solved("ariane5-om");
-    press(&mut app, "e");
-    handle(
-        &mut app,
-        KeyEvent::new(KeyCode::Char('u'), KeyModifiers::CONTROL),
-    );
-    press(&mut app, &path.display().to_string());
-    handle(&mut app, key(KeyCode::Enter));
-    let csv = std::fs::read_to_string(&path).unwrap();
-    std::fs::remove_dir_all(&dir).unwrap();
-    assert!(csv.starts_with(crate::cli::format::CSV_HEADER));
-    let rows = app.shown.as_ref().unwrap().primary().unwrap().samples.len();
-    assert_eq!(csv.lines().count(), rows + 1);
-}
-
 /// Presses `e` and names a file; returns whether it was written.
 fn export_to(app: &mut App, path: &std::path::Path) -> bool {
     press(app, "e");
@@ -368,6 +349,19 @@ fn export_to(app: &mut App, path: &std::path::Path) -> bool {
     press(app, &path.display().to_string());
     handle(app, key(KeyCode::Enter));
     path.exists()
+}
+
+#[test]
+fn export_writes_the_time_series_as_csv() {
+    let dir = std::env::temp_dir().join(format!("tumble-tui-export-{}", std::process::id()));
+    let path = dir.join("series.csv");
+    let mut app = solved("ariane5-om");
+    assert!(export_to(&mut app, &path));
+    let csv = std::fs::read_to_string(&path).unwrap();
+    std::fs::remove_dir_all(&dir).unwrap();
+    assert!(csv.starts_with(crate::cli::format::CSV_HEADER));
+    let rows = app.shown.as_ref().unwrap().primary().unwrap().samples.len();
+    assert_eq!(csv.lines().count(), rows + 1);
 }
 
 #[test]
