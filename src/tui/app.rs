@@ -8,7 +8,7 @@ use super::variant::{Overlay, Variant};
 use super::worker::{Job, Solved};
 use std::path::PathBuf;
 use std::time::Duration;
-use tumble::model::{Inputs, ModelKind, Root};
+use tumble::model::Inputs;
 use tumble::preset::fields::{self, Field, Kind, Section};
 use tumble::preset::{InputError, validate};
 use tumble::sim::Run;
@@ -188,11 +188,7 @@ impl App {
                 let next = fields::nudge(field, v, dir as f64, times);
                 fields::format_number(super::values::tidy(field, next))
             }
-            Kind::Choice(choices) => {
-                let now = fields::display(&self.inputs, field.key).unwrap_or_default();
-                let i = choices.iter().position(|c| *c == now).unwrap_or(0) as i32;
-                choices[(i + dir * times).rem_euclid(choices.len() as i32) as usize].to_string()
-            }
+            Kind::Choice(choices) => self.choice_after(field.key, choices, dir * times),
             Kind::Flag => (!matches!(
                 fields::display(&self.inputs, field.key).as_deref(),
                 Some("true")
@@ -237,30 +233,21 @@ impl App {
         self.request_solve();
     }
 
-    pub fn switch_root(&mut self) {
-        let mut next = self.inputs.clone();
-        next.run.root = match next.run.root {
-            Root::Plus => Root::Minus,
-            Root::Minus => Root::Plus,
-        };
-        self.replace_inputs(next);
-        self.say(format!(
-            "root {}",
-            fields::display(&self.inputs, "run.root").unwrap_or_default()
-        ));
+    /// The choice `steps` places after the current one of `key`, round the table's list.
+    fn choice_after(&self, key: &str, choices: &[&str], steps: i32) -> String {
+        let now = fields::display(&self.inputs, key).unwrap_or_default();
+        let i = choices.iter().position(|c| *c == now).unwrap_or(0) as i32;
+        choices[(i + steps).rem_euclid(choices.len() as i32) as usize].to_string()
     }
 
-    pub fn cycle_model(&mut self) {
-        let mut next = self.inputs.clone();
-        next.run.model = match next.run.model {
-            ModelKind::Reduced => ModelKind::Direct,
-            ModelKind::Direct => ModelKind::Reduced,
-        };
-        self.replace_inputs(next);
-        self.say(format!(
-            "model {}",
-            fields::display(&self.inputs, "run.model").unwrap_or_default()
-        ));
+    /// `r` and `m`: the next choice of a key, wherever the cursor is.
+    pub fn cycle(&mut self, key: &str) {
+        if let Ok(field) = fields::find(key)
+            && let Kind::Choice(choices) = field.kind
+        {
+            let next = self.choice_after(key, choices, 1);
+            self.commit(key, &next);
+        }
     }
 
     pub fn toggle_overlay(&mut self, which: Overlay) {

@@ -68,8 +68,8 @@ fn normal(app: &mut App, key: KeyEvent) {
         KeyCode::PageDown => app.nudge(-1, BIG_NUDGE),
         KeyCode::Char('u') => app.undo(),
         KeyCode::Char('w') => sweep::start(app),
-        KeyCode::Char('r') => app.switch_root(),
-        KeyCode::Char('m') => app.cycle_model(),
+        KeyCode::Char('r') => app.cycle("run.root"),
+        KeyCode::Char('m') => app.cycle("run.model"),
         KeyCode::Char('b') => app.toggle_overlay(Overlay::Roots),
         KeyCode::Char('c') => app.toggle_overlay(Overlay::Models),
         KeyCode::Char('p') => {
