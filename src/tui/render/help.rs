@@ -5,7 +5,7 @@ use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::{Color, Style};
 use ratatui::text::{Line, Span};
-use ratatui::widgets::{Block, Clear, Paragraph, Wrap};
+use ratatui::widgets::{Paragraph, Wrap};
 
 /// (keys, what they do); an entry with no keys is a heading.
 pub const KEYS: &[(&str, &str)] = &[
@@ -95,16 +95,8 @@ pub fn render(frame: &mut Frame, area: Rect, look: Look) {
         // Words wrap before the edge: a line of slack.
         + 1;
     let height = (key_rows + note_rows + 3).min(area.height);
-    let popup = Rect {
-        x: area.x + (area.width - width) / 2,
-        y: area.y + (area.height - height) / 2,
-        width,
-        height,
-    };
-    frame.render_widget(Clear, popup);
-    let block = Block::bordered()
-        .border_style(Style::default().fg(Color::Cyan))
-        .title(Span::styled(" Help · Esc closes ", look.title()));
+    let title = (Color::Cyan, " Help · Esc closes ".to_string());
+    let (popup, block) = super::popup::open_box(frame, area, (width, height), 2, title, look);
     let inner = block.inner(popup);
     frame.render_widget(block, popup);
     let [keys_area, _, notes_area] = Layout::vertical([

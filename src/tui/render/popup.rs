@@ -43,22 +43,44 @@ pub fn render(frame: &mut Frame, area: Rect, mode: &Mode, look: Look) {
     };
     let width = area.width.saturating_sub(4).min(64);
     let height = (lines.len() as u16 + 2).min(area.height);
-    let popup = Rect {
-        x: area.x + (area.width - width) / 2,
-        y: area.y + (area.height - height) / 3,
-        width,
-        height,
-    };
-    frame.render_widget(Clear, popup);
-    let block = Block::bordered()
-        .border_style(Style::default().fg(Color::Yellow))
-        .title(Span::styled(format!(" {} ", look.t(title)), look.title()));
+    let title = format!(" {} ", look.t(title));
+    let (popup, block) = open_box(
+        frame,
+        area,
+        (width, height),
+        3,
+        (Color::Yellow, title),
+        look,
+    );
     frame.render_widget(
         Paragraph::new(lines)
             .block(block)
             .wrap(Wrap { trim: false }),
         popup,
     );
+}
+
+/// A bordered box of `size` over `area`: centred across, `1/from_top` of the way down, with
+/// what lay beneath cleared. Returns where it is and its frame, for the caller to fill.
+pub fn open_box(
+    frame: &mut Frame,
+    area: Rect,
+    (width, height): (u16, u16),
+    from_top: u16,
+    (colour, title): (Color, String),
+    look: Look,
+) -> (Rect, Block<'static>) {
+    let popup = Rect {
+        x: area.x + (area.width - width) / 2,
+        y: area.y + (area.height - height) / from_top,
+        width,
+        height,
+    };
+    frame.render_widget(Clear, popup);
+    let block = Block::bordered()
+        .border_style(Style::default().fg(colour))
+        .title(Span::styled(title, look.title()));
+    (popup, block)
 }
 
 fn preset_lines(items: &[String], selected: usize) -> Vec<Line<'static>> {
