@@ -80,6 +80,14 @@ fn a_solution_that_blows_up_ends_with_an_error_near_the_singularity() {
     }
 }
 
+/// When and why a run that must diverge did.
+fn divergence(inputs: &tumble::model::Inputs) -> (f64, String) {
+    match tumble::sim::run(inputs, &AtomicBool::new(false)) {
+        Err(SimError::Solve(SolveError::Diverged { t, reason })) => (t, reason),
+        other => panic!("expected a divergence, got {other:?}"),
+    }
+}
+
 #[test]
 fn a_root_whose_q_grows_without_bound_is_diverged_by_the_rule_of_model_4_1() {
     // Statically unstable (a > 0) with linear coefficients: C_M > 0 for good, so with root
@@ -93,13 +101,9 @@ fn a_root_whose_q_grows_without_bound_is_diverged_by_the_rule_of_model_4_1() {
             ("atmosphere.model", "constant"),
         ],
     );
-    match tumble::sim::run(&inputs, &AtomicBool::new(false)) {
-        Err(SimError::Solve(SolveError::Diverged { t, reason })) => {
-            assert!(t > 10.0 && t < 25.0, "{t}");
-            assert!(reason.contains("q grew past 1e6 times q(0)"), "{reason}");
-        }
-        other => panic!("{other:?}"),
-    }
+    let (t, reason) = divergence(&inputs);
+    assert!(t > 10.0 && t < 25.0, "{t}");
+    assert!(reason.contains("q grew past 1e6 times q(0)"), "{reason}");
 }
 
 #[test]
@@ -112,11 +116,7 @@ fn a_reduced_run_whose_speed_runs_away_in_thin_air_is_diverged() {
             ("initial.speed_m_s", "3000"),
         ],
     );
-    match tumble::sim::run(&inputs, &AtomicBool::new(false)) {
-        Err(SimError::Solve(SolveError::Diverged { t, reason })) => {
-            assert!(t > 0.0 && t < 20.0, "{t}");
-            assert!(reason.contains("1e3 times V0"), "{reason}");
-        }
-        other => panic!("{other:?}"),
-    }
+    let (t, reason) = divergence(&inputs);
+    assert!(t > 0.0 && t < 20.0, "{t}");
+    assert!(reason.contains("1e3 times V0"), "{reason}");
 }
