@@ -4,8 +4,8 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 use std::sync::atomic::AtomicBool;
-use tumble::model::SolverKind;
-use tumble::preset;
+use tumble_core::model::SolverKind;
+use tumble_core::preset;
 
 fn runs(c: &mut Criterion) {
     let cancel = AtomicBool::new(false);
@@ -19,7 +19,7 @@ fn runs(c: &mut Criterion) {
                 preset::fields::display(&inputs, "run.solver").unwrap_or_default()
             );
             c.bench_function(&id, |b| {
-                b.iter(|| tumble::sim::run(black_box(&inputs), &cancel).expect("preset runs"))
+                b.iter(|| tumble_core::run(black_box(&inputs), &cancel).expect("preset runs"))
             });
         }
     }

@@ -3,12 +3,12 @@
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use std::hint::black_box;
-use tumble::sim::sweep::{self, Control};
+use tumble_core::sweep::{self, Control};
 
 const VALUES: usize = 1000;
 
 fn sweep_1000(c: &mut Criterion) {
-    let base = tumble::preset::load("ariane5-om").expect("embedded preset");
+    let base = tumble_core::preset::load("ariane5-om").expect("embedded preset");
     // α₀ from 0° to 9.99°: all oscillating runs like the preset's own.
     let values: Vec<f64> = (0..VALUES).map(|i| i as f64 * 0.01).collect();
     let jobs: Vec<_> = sweep::cases(&base, "initial.alpha_deg", &values, &[], &[])
@@ -32,7 +32,7 @@ fn sweep_1000(c: &mut Criterion) {
     let mut group = c.benchmark_group("run");
     group.throughput(Throughput::Elements(1));
     group.bench_function("ariane5-om alpha 5", |b| {
-        b.iter(|| tumble::sim::run(black_box(&jobs[500]), &Default::default()).expect("runs"))
+        b.iter(|| tumble_core::run(black_box(&jobs[500]), &Default::default()).expect("runs"))
     });
     group.finish();
 }

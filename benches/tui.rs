@@ -1,14 +1,5 @@
 //! Edit → redrawn screen: a nudge of α₀ goes through the solver thread (both roots
 //! overlaid, so two runs) and back, and the whole 120×40 screen is drawn. Target: ≤ 20 ms.
-//!
-//! The explorer lives in the binary, so its modules are compiled in here by path.
-
-#![allow(dead_code, unused_imports)]
-
-#[path = "../src/cli/mod.rs"]
-mod cli;
-#[path = "../src/tui/mod.rs"]
-mod tui;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
@@ -19,6 +10,7 @@ use std::sync::mpsc;
 use tui::app::App;
 use tui::event::Event;
 use tui::worker::Worker;
+use tumble::tui;
 
 fn press(app: &mut App, c: char) {
     tui::keys::handle(app, KeyEvent::new(KeyCode::Char(c), KeyModifiers::NONE));
@@ -26,10 +18,10 @@ fn press(app: &mut App, c: char) {
 
 fn edit_to_screen(c: &mut Criterion) {
     for preset in ["ariane5-frm", "ariane5-om"] {
-        let inputs = tumble::preset::load(preset).unwrap();
+        let inputs = tumble_core::preset::load(preset).unwrap();
         let mut app = App::new(inputs, preset, false);
         let (events, inbox) = mpsc::channel();
-        let mut worker = Worker::spawn(Arc::new(tumble::sim::run), events);
+        let mut worker = Worker::spawn(Arc::new(tumble_core::run), events);
         let mut terminal = Terminal::new(TestBackend::new(120, 40)).unwrap();
         // The second pane's first field is α₀; `b` overlays both roots.
         tui::keys::handle(&mut app, KeyEvent::new(KeyCode::Tab, KeyModifiers::NONE));

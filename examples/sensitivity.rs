@@ -10,11 +10,11 @@
 //! source's tables: root `plus`, `reduced`, 200 s, not stopped at the ground.
 
 use std::fmt::Write;
-use tumble::model::Inputs;
-use tumble::preset::fields::{self, format_number};
-use tumble::sim::columns::{self, HEADERS};
-use tumble::sim::summary::Summary;
-use tumble::sim::sweep::{self, Control};
+use tumble_core::model::Inputs;
+use tumble_core::preset::fields::{self, format_number};
+use tumble_core::report::cells::{HEADERS, cells as summary_cells};
+use tumble_core::sim::summary::Summary;
+use tumble_core::sweep::{self, Control};
 
 /// (key, values, swept from both bases?)
 const STUDY: &[(&str, &[f64], bool)] = &[
@@ -96,7 +96,7 @@ fn write_table(out: &mut String, t: &Table) {
     out.push_str(&markdown_row(&vec!["---".to_string(); header.len()]));
     for (v, s) in t.values.iter().zip(&t.rows) {
         let mut cells = vec![format_number(*v)];
-        cells.extend(columns::cells(s));
+        cells.extend(summary_cells(s));
         out.push_str(&markdown_row(&cells));
     }
     out.push('\n');
@@ -106,7 +106,7 @@ fn write_table(out: &mut String, t: &Table) {
 fn no_effect(t: &Table) -> bool {
     t.rows
         .windows(2)
-        .all(|w| columns::cells(&w[0]) == columns::cells(&w[1]))
+        .all(|w| summary_cells(&w[0]) == summary_cells(&w[1]))
 }
 
 /// How far apart the runs of a table land, and which fall modes they show.
@@ -122,8 +122,8 @@ fn spread(t: &Table) -> (Vec<&'static str>, f64) {
 }
 
 fn main() {
-    let om = tumble::preset::load("ariane5-om").expect("embedded preset");
-    let frm = tumble::preset::load("ariane5-frm").expect("embedded preset");
+    let om = tumble_core::preset::load("ariane5-om").expect("embedded preset");
+    let frm = tumble_core::preset::load("ariane5-frm").expect("embedded preset");
     let mut tables = Vec::new();
     for &(key, values, both) in STUDY {
         if both {

@@ -1,10 +1,6 @@
-//! `tumble`: how a rocket, a spent stage or a large piece of debris falls once its engines
-//! stop: trajectory, fall mode (oscillation or tumbling) and impact. The physics is MODEL.md.
-//!
-//! This library has no terminal dependency; the binary's `cli` and `tui` are thin front ends
-//! over [`sim::run`].
+//! The `tumble` program's two front ends over `tumble-core`: the headless commands ([`cli`])
+//! and the terminal explorer ([`tui`]). The binary's `main` picks one; neither imports the
+//! other. They are a library so that tests and benchmarks can drive them.
 
-pub mod model;
-pub mod preset;
-pub mod sim;
-pub mod solver;
+pub mod cli;
+pub mod tui;

@@ -1,21 +1,21 @@
-//! The `tumble` binary: parses the command line and hands over to `cli` or `tui`.
-
-mod cli;
-mod tui;
+//! The `tumble` binary: parses the command line and hands over to the explorer or to a
+//! headless command.
 
 use clap::Parser;
 use clap::error::ErrorKind;
 use std::process::ExitCode;
+use tumble::cli::{self, Args, Command, TuiArgs};
+use tumble::tui;
 
 fn main() -> ExitCode {
-    let args = match cli::Args::try_parse() {
+    let args = match Args::try_parse() {
         Ok(args) => args,
         Err(e) if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion) => {
             e.exit()
         }
         Err(e) => {
-            // One line, like every other error (DESIGN.md): clap's first paragraph, which names
-            // the flag, without the usage that follows it.
+            // One line, like every other error: clap's first paragraph, which names the flag,
+            // without the usage that follows it.
             let text = e.to_string();
             let first = text.split("\n\n").next().unwrap_or_default();
             let line = first.lines().map(str::trim).collect::<Vec<_>>().join(" ");
@@ -26,11 +26,26 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
-    match cli::dispatch(args) {
+    let outcome = match args.command {
+        None => explore(TuiArgs::default()),
+        Some(Command::Tui(a)) => explore(a),
+        Some(Command::Headless(command)) => {
+            cli::dispatch(command).map_err(|e| (e.to_string(), e.exit_code()))
+        }
+    };
+    match outcome {
         Ok(()) => ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("tumble: {e}");
-            ExitCode::from(e.exit_code())
+        Err((message, code)) => {
+            eprintln!("tumble: {message}");
+            ExitCode::from(code)
         }
     }
+}
+
+fn explore(args: TuiArgs) -> Result<(), (String, u8)> {
+    let options = tui::Options {
+        preset: args.preset,
+        ascii: args.ascii,
+    };
+    tui::open(options).map_err(|e| (e.to_string(), e.exit_code()))
 }

@@ -4,12 +4,12 @@
 mod common;
 
 use common::{preset_with, relative_error, run};
-use tumble::model::atmosphere::G0;
-use tumble::model::body::Body;
-use tumble::sim::analytic::{EulerSolution, Regime};
+use tumble_core::model::atmosphere::G0;
+use tumble_core::model::body::Body;
+use tumble_core::sim::analytic::{EulerSolution, Regime};
 
 /// Small-angle coefficients, constant sea-level density, `direct`, tight tolerances.
-fn small_angle_direct(mass: &str, offset: &str, duration: &str) -> tumble::model::Inputs {
+fn small_angle_direct(mass: &str, offset: &str, duration: &str) -> tumble_core::model::Inputs {
     preset_with(
         "ariane5-om",
         &[
@@ -28,7 +28,7 @@ fn small_angle_direct(mass: &str, offset: &str, duration: &str) -> tumble::model
 }
 
 /// max |α − α_exact| / max |α_exact| over the run.
-fn error_against_euler(inputs: &tumble::model::Inputs) -> (f64, Regime) {
+fn error_against_euler(inputs: &tumble_core::model::Inputs) -> (f64, Regime) {
     let result = run(inputs);
     let body = Body::new(inputs);
     let rho = inputs.atmosphere.density_kg_m3;

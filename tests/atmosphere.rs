@@ -1,6 +1,6 @@
 //! USSA76 against the standard's reference densities (MODEL.md §3).
 
-use tumble::model::atmosphere::{Atmosphere, ussa76_density, ussa76_temperature_pressure};
+use tumble_core::model::atmosphere::{Atmosphere, ussa76_density, ussa76_temperature_pressure};
 
 const REFERENCE: [(f64, f64); 16] = [
     (0.0, 1.2250),

@@ -2,7 +2,7 @@
 //! at its nominal order (within 0.3), and so does its dense output at its own order.
 
 use std::sync::atomic::AtomicBool;
-use tumble::solver::{
+use tumble_core::solver::{
     DenseOutput, Dopri5, Method, Observer, OdeSystem, Options, Rosenbrock23, State, integrate,
 };
 

@@ -3,14 +3,14 @@
 
 use std::process::Command;
 use std::sync::OnceLock;
-use tumble::sim::map::{self, Grid};
-use tumble::sim::sweep::{Control, parse_range};
+use tumble_core::sweep::map::{self, Grid};
+use tumble_core::sweep::{Control, parse_range};
 
 /// Computed once for the tests that judge it.
 fn ariane_grid() -> &'static Grid {
     static GRID: OnceLock<Grid> = OnceLock::new();
     GRID.get_or_init(|| {
-        let base = tumble::preset::load("ariane5-frm").unwrap();
+        let base = tumble_core::preset::load("ariane5-frm").unwrap();
         let xs = parse_range("-180:180:10").unwrap();
         let ys = parse_range("-10:10:1").unwrap();
         map::map(

@@ -2,8 +2,9 @@
 //! `--set` validates like the file; saving never leaves a half-written file.
 
 use std::path::Path;
-use tumble::model::Inputs;
-use tumble::preset::{self, EMBEDDED, apply_overrides, fields, parse, to_toml};
+use tumble_core::model::Inputs;
+use tumble_core::preset::{self, EMBEDDED, apply_overrides, fields, parse, to_toml};
+use tumble_core::report;
 
 #[test]
 fn every_shipped_preset_loads_from_the_binary_and_from_its_file() {
@@ -126,7 +127,7 @@ fn every_field_reads_back_what_was_set() {
 fn a_preset_survives_a_round_trip_through_toml() {
     let mut inputs = preset::load("ariane5-frm").expect("loads");
     inputs.rocket.inertia_kg_m2 = Some(1.67e8);
-    inputs.run.root = tumble::model::Root::Minus;
+    inputs.run.root = tumble_core::model::Root::Minus;
     assert_eq!(
         parse(&to_toml(&inputs), "round trip").expect("parses"),
         inputs
@@ -138,14 +139,14 @@ fn writing_replaces_a_file_whole_and_a_failed_write_keeps_the_old_one() {
     let dir = std::env::temp_dir().join(format!("tumble-presets-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp dir");
     let path = dir.join("saved.toml");
-    preset::write_atomically(&path, "old").expect("writes");
-    preset::write_atomically(&path, "new contents").expect("replaces");
+    report::write_atomically(&path, "old").expect("writes");
+    report::write_atomically(&path, "new contents").expect("replaces");
     assert_eq!(
         std::fs::read_to_string(&path).expect("reads"),
         "new contents"
     );
     // A writer that fails half-way leaves the old file as it was, and no temporary file.
-    let failed = preset::replace_file(&path, |tmp| {
+    let failed = report::replace_file(&path, |tmp| {
         std::fs::write(tmp, "half")?;
         Err(std::io::Error::other("disk full"))
     });
@@ -155,7 +156,7 @@ fn writing_replaces_a_file_whole_and_a_failed_write_keeps_the_old_one() {
         "new contents"
     );
     let blocked = dir.join("missing-folder").join("x.toml");
-    assert!(preset::write_atomically(&blocked, "x").is_err());
+    assert!(report::write_atomically(&blocked, "x").is_err());
     assert_eq!(
         std::fs::read_dir(&dir).expect("dir").count(),
         1,

@@ -2,10 +2,10 @@
 
 use proptest::prelude::*;
 use std::sync::atomic::AtomicBool;
-use tumble::model::aero::AeroKind;
-use tumble::model::atmosphere::AtmosphereKind;
-use tumble::model::{Inputs, ModelKind, Root, SolverKind};
-use tumble::preset::fields;
+use tumble_core::model::aero::AeroKind;
+use tumble_core::model::atmosphere::AtmosphereKind;
+use tumble_core::model::{Inputs, ModelKind, Root, SolverKind};
+use tumble_core::preset::fields;
 
 /// A small step budget keeps wild but valid inputs quick: they end with a typed error.
 const BUDGET: u64 = 5_000;
@@ -129,7 +129,7 @@ fn valid_inputs() -> impl Strategy<Value = Inputs> {
     })
 }
 
-fn assert_finite(run: &tumble::sim::Run) -> Result<(), TestCaseError> {
+fn assert_finite(run: &tumble_core::sim::Run) -> Result<(), TestCaseError> {
     for s in &run.samples {
         let values = [
             s.t,
@@ -190,23 +190,23 @@ proptest! {
 
     #[test]
     fn valid_extremes_solve_or_fail_with_a_typed_error(inputs in valid_inputs()) {
-        prop_assert!(tumble::preset::validate(&inputs).is_ok());
-        match tumble::sim::run_with_step_budget(&inputs, &AtomicBool::new(false), BUDGET) {
+        prop_assert!(tumble_core::preset::validate(&inputs).is_ok());
+        match tumble_core::run_with_step_budget(&inputs, &AtomicBool::new(false), BUDGET) {
             Ok(run) => assert_finite(&run)?,
-            Err(e) => prop_assert!(matches!(e, tumble::sim::SimError::Solve(_)), "{e}"),
+            Err(e) => prop_assert!(matches!(e, tumble_core::RunError::Solve(_)), "{e}"),
         }
     }
 
     #[test]
     fn no_input_panics_and_success_is_finite(inputs in inputs()) {
-        if let Ok(run) = tumble::sim::run_with_step_budget(&inputs, &AtomicBool::new(false), BUDGET) {
+        if let Ok(run) = tumble_core::run_with_step_budget(&inputs, &AtomicBool::new(false), BUDGET) {
             assert_finite(&run)?;
         }
     }
 
     #[test]
     fn no_text_panics_the_preset_parser(text in "\\PC{0,200}") {
-        let _ = tumble::preset::parse(&text, "fuzz");
+        let _ = tumble_core::preset::parse(&text, "fuzz");
     }
 
     #[test]

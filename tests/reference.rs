@@ -5,7 +5,7 @@
 mod common;
 
 use common::{preset_with, relative_error, run};
-use tumble::sim::mode::{ModeKind, wrap_deg};
+use tumble_core::sim::mode::{ModeKind, wrap_deg};
 
 struct Case {
     alpha_deg: &'static str,
@@ -157,7 +157,7 @@ fn the_pendulum_picture_predicts_each_mode() {
                 ("initial.alpha_rate_deg_s", case.rate_deg_s),
             ],
         );
-        let tumbles = tumble::sim::map::predicts_tumbling(&inputs);
+        let tumbles = tumble_core::sweep::map::predicts_tumbling(&inputs);
         assert_eq!(
             tumbles,
             case.kind == ModeKind::FullRevolution,

@@ -5,10 +5,10 @@ mod common;
 
 use common::preset_with;
 use std::sync::atomic::AtomicBool;
-use tumble::sim::{SimError, run_with_step_budget};
-use tumble::solver::{
+use tumble_core::solver::{
     DenseOutput, Dopri5, Observer, OdeSystem, Options, Rosenbrock23, SolveError, State, integrate,
 };
+use tumble_core::{RunError, run_with_step_budget};
 
 struct Ignore;
 
@@ -29,15 +29,15 @@ impl OdeSystem<1> for BlowUp {
 #[test]
 fn a_cancelled_run_stops_at_its_first_check() {
     let inputs = preset_with("ariane5-frm", &[]);
-    let err = tumble::sim::run(&inputs, &AtomicBool::new(true)).expect_err("cancelled");
-    assert_eq!(err, SimError::Solve(SolveError::Cancelled { t: 0.0 }));
+    let err = tumble_core::run(&inputs, &AtomicBool::new(true)).expect_err("cancelled");
+    assert_eq!(err, RunError::Solve(SolveError::Cancelled { t: 0.0 }));
 }
 
 #[test]
 fn the_step_budget_ends_a_run_that_needs_more_steps() {
     let inputs = preset_with("ariane5-frm", &[("run.rtol", "1e-13")]);
     match run_with_step_budget(&inputs, &AtomicBool::new(false), 50) {
-        Err(SimError::Solve(SolveError::StepBudget { t, steps })) => {
+        Err(RunError::Solve(SolveError::StepBudget { t, steps })) => {
             assert_eq!(steps, 50);
             assert!(t > 0.0 && t < 200.0);
         }
@@ -81,9 +81,9 @@ fn a_solution_that_blows_up_ends_with_an_error_near_the_singularity() {
 }
 
 /// When and why a run that must diverge did.
-fn divergence(inputs: &tumble::model::Inputs) -> (f64, String) {
-    match tumble::sim::run(inputs, &AtomicBool::new(false)) {
-        Err(SimError::Solve(SolveError::Diverged { t, reason })) => (t, reason),
+fn divergence(inputs: &tumble_core::model::Inputs) -> (f64, String) {
+    match tumble_core::run(inputs, &AtomicBool::new(false)) {
+        Err(RunError::Solve(SolveError::Diverged { t, reason })) => (t, reason),
         other => panic!("expected a divergence, got {other:?}"),
     }
 }

@@ -1,13 +1,13 @@
 //! The reference cases of MODEL.md §8 come out of sweeps over α₀ and α̇₀, and a sweep's
 //! results do not depend on how many threads ran it.
 
-use tumble::model::{Inputs, Root};
-use tumble::sim::mode::{FallMode, ModeKind};
-use tumble::sim::summary::Summary;
-use tumble::sim::sweep::{self, Control};
+use tumble_core::model::{Inputs, Root};
+use tumble_core::sim::mode::{FallMode, ModeKind};
+use tumble_core::sim::summary::Summary;
+use tumble_core::sweep::{self, Control};
 
 fn base() -> Inputs {
-    tumble::preset::load("ariane5-frm").expect("embedded preset")
+    tumble_core::preset::load("ariane5-frm").expect("embedded preset")
 }
 
 fn sweep(base: &Inputs, key: &str, values: &[f64], roots: &[Root]) -> Vec<Summary> {
@@ -117,7 +117,7 @@ fn sweeps_over_alpha_rate0_give_the_reference_rows() {
         (8.0, Expect::Frm { rate: None }),
     ];
     let values: Vec<f64> = at_5.iter().map(|r| r.0).collect();
-    let om_base = tumble::preset::load("ariane5-om").unwrap();
+    let om_base = tumble_core::preset::load("ariane5-om").unwrap();
     let got = sweep(&om_base, "initial.alpha_rate_deg_s", &values, &[]);
     for ((rate, expect), s) in at_5.iter().zip(&got) {
         check(&format!("α₀ = 5, α̇₀ = {rate}"), &s.mode, expect);
@@ -167,7 +167,7 @@ fn results_and_their_order_do_not_depend_on_the_thread_count() {
     // The rows are those of the cases, in order: row k is the run of case k alone.
     assert!(one[30].is_err(), "the diverging runs are part of the mix");
     for k in [0, 17, 30, 82] {
-        let alone = tumble::sim::run(&jobs[k], &Default::default()).map(|r| r.summary);
+        let alone = tumble_core::run(&jobs[k], &Default::default()).map(|r| r.summary);
         assert_eq!(one[k], alone, "case {k}");
     }
 }

@@ -1,9 +1,10 @@
 //! `tumble atmosphere`: the density (and, where defined, temperature and pressure) at
 //! given altitudes.
 
-use super::{CliError, Format, emit, format};
+use super::{CliError, Format, emit};
 use serde::Serialize;
-use tumble::model::atmosphere::{MAX_ALTITUDE_M, ussa76_density, ussa76_temperature_pressure};
+use tumble_core::model::atmosphere::{MAX_ALTITUDE_M, ussa76_density, ussa76_temperature_pressure};
+use tumble_core::report;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum Model {
@@ -85,7 +86,7 @@ pub fn print(args: AtmosphereArgs) -> Result<(), CliError> {
         })
         .collect::<Result<Vec<_>, CliError>>()?;
     let text = match args.format {
-        Format::Json => format::json(&rows),
+        Format::Json => report::json(&rows),
         Format::Csv => {
             let mut s = String::from("altitude_m,density_kg_m3\n");
             for r in &rows {

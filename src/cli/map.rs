@@ -2,17 +2,18 @@
 //! pendulum picture's predicted boundary drawn in, or the grid as JSON or CSV.
 
 use super::sweep::{progress, sweep_error};
-use super::{CliError, Format, Shared, emit, format::json, plot};
+use super::{CliError, Format, Shared, emit, plot};
 use serde::Serialize;
 use std::fmt::Write;
 use std::path::PathBuf;
 use std::sync::atomic::AtomicBool;
-use tumble::model::Inputs;
-use tumble::preset::fields::format_number;
-use tumble::preset::{self, Field};
-use tumble::sim::map::{self, Cell, Grid};
-use tumble::sim::mode::{FallMode, ModeKind};
-use tumble::sim::sweep::{self, Control};
+use tumble_core::model::Inputs;
+use tumble_core::preset::fields::format_number;
+use tumble_core::preset::{self, Field};
+use tumble_core::report::json;
+use tumble_core::sim::mode::{FallMode, ModeKind};
+use tumble_core::sweep::map::{self, Cell, Grid};
+use tumble_core::sweep::{self, Control};
 
 #[derive(Debug, Clone, clap::Args)]
 #[command(
@@ -142,8 +143,8 @@ fn character_map(base: &Inputs, (xf, yf): (&Field, &Field), g: &Grid) -> String 
         xf.key,
         yf.label,
         yf.key,
-        super::format::name(&base.run.model),
-        super::format::name(&base.run.root),
+        tumble_core::report::name(&base.run.model),
+        tumble_core::report::name(&base.run.root),
         yf.key,
         yf.unit,
     );

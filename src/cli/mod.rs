@@ -1,7 +1,7 @@
-//! The headless commands of DESIGN.md's command-line contract.
+//! The headless commands: run, sweep, map, presets, atmosphere. The contract scripts rely on
+//! is `docs/cli.md`.
 
 mod atmosphere;
-pub mod format;
 mod map;
 mod plot;
 mod presets;
@@ -11,8 +11,8 @@ mod sweep_rows;
 
 use clap::{Parser, Subcommand, ValueEnum};
 use std::path::PathBuf;
-use tumble::preset::InputError;
-use tumble::sim::SimError;
+use tumble_core::RunError;
+use tumble_core::preset::InputError;
 
 #[derive(Debug, Parser)]
 #[command(
@@ -32,6 +32,13 @@ pub struct Args {
 pub enum Command {
     /// Open the explorer on a preset (the default command).
     Tui(TuiArgs),
+    #[command(flatten)]
+    Headless(Headless),
+}
+
+/// The commands that print or write and exit; [`dispatch`] runs them.
+#[derive(Debug, Subcommand)]
+pub enum Headless {
     /// Run one preset and print its fall-mode summary or time series.
     Run(run::RunArgs),
     /// Sweep one input over a list or a range of values.
@@ -47,7 +54,7 @@ pub enum Command {
 #[derive(Debug, Clone, clap::Args)]
 pub struct TuiArgs {
     /// An embedded preset name or a path to a preset file.
-    #[arg(default_value = tumble::preset::DEFAULT_PRESET)]
+    #[arg(default_value = tumble_core::preset::DEFAULT_PRESET)]
     pub preset: String,
     /// Draw with plain ASCII, for terminals without Unicode.
     #[arg(long)]
@@ -57,7 +64,7 @@ pub struct TuiArgs {
 impl Default for TuiArgs {
     fn default() -> Self {
         Self {
-            preset: tumble::preset::DEFAULT_PRESET.into(),
+            preset: tumble_core::preset::DEFAULT_PRESET.into(),
             ascii: false,
         }
     }
@@ -90,7 +97,7 @@ pub enum CliError {
     #[error(transparent)]
     Input(#[from] InputError),
     #[error(transparent)]
-    Sim(#[from] SimError),
+    Sim(#[from] RunError),
     #[error("{0}")]
     Usage(String),
     /// Some runs of a sweep or map failed; the output still holds every row.
@@ -103,21 +110,20 @@ pub enum CliError {
 impl CliError {
     pub fn exit_code(&self) -> u8 {
         match self {
-            CliError::Input(_) | CliError::Usage(_) | CliError::Sim(SimError::Input(_)) => 2,
-            CliError::Sim(SimError::Solve(_)) | CliError::Failed(_) | CliError::Write { .. } => 1,
+            CliError::Input(_) | CliError::Usage(_) | CliError::Sim(RunError::Input(_)) => 2,
+            CliError::Sim(RunError::Solve(_)) | CliError::Failed(_) | CliError::Write { .. } => 1,
         }
     }
 }
 
-pub fn dispatch(args: Args) -> Result<(), CliError> {
-    match args.command {
-        None => crate::tui::open(TuiArgs::default()),
-        Some(Command::Tui(a)) => crate::tui::open(a),
-        Some(Command::Run(a)) => run::run(a),
-        Some(Command::Sweep(a)) => sweep::run(a),
-        Some(Command::Map(a)) => map::run(a),
-        Some(Command::Presets) => presets::list(),
-        Some(Command::Atmosphere(a)) => atmosphere::print(a),
+/// Runs one headless command (`main` opens the explorer itself).
+pub fn dispatch(command: Headless) -> Result<(), CliError> {
+    match command {
+        Headless::Run(a) => run::run(a),
+        Headless::Sweep(a) => sweep::run(a),
+        Headless::Map(a) => map::run(a),
+        Headless::Presets => presets::list(),
+        Headless::Atmosphere(a) => atmosphere::print(a),
     }
 }
 
@@ -135,9 +141,11 @@ pub fn emit(text: &str, out: Option<&std::path::Path>) -> Result<(), CliError> {
                 _ => Ok(()),
             }
         }
-        Some(path) => tumble::preset::write_atomically(path, text).map_err(|e| CliError::Write {
-            path: path.display().to_string(),
-            reason: e.to_string(),
-        }),
+        Some(path) => {
+            tumble_core::report::write_atomically(path, text).map_err(|e| CliError::Write {
+                path: path.display().to_string(),
+                reason: e.to_string(),
+            })
+        }
     }
 }

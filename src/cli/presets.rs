@@ -1,7 +1,7 @@
 //! `tumble presets`: the embedded presets and what they are.
 
 use super::{CliError, emit};
-use tumble::preset::{EMBEDDED, parse};
+use tumble_core::preset::{EMBEDDED, parse};
 
 pub fn list() -> Result<(), CliError> {
     let mut out = String::new();

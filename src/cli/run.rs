@@ -1,9 +1,10 @@
 //! `tumble run`: one run, printed as a summary table, a JSON object or the CSV time series.
 
-use super::{CliError, Format, Shared, emit, format};
+use super::{CliError, Format, Shared, emit};
 use std::path::PathBuf;
 use std::sync::atomic::AtomicBool;
-use tumble::preset;
+use tumble_core::preset;
+use tumble_core::report;
 
 #[derive(Debug, Clone, clap::Args)]
 pub struct RunArgs {
@@ -18,7 +19,7 @@ pub struct RunArgs {
 }
 
 /// Loads a preset and applies `--set` overrides: shared by every command that runs one.
-pub fn load_inputs(name: &str, set: &[String]) -> Result<tumble::model::Inputs, CliError> {
+pub fn load_inputs(name: &str, set: &[String]) -> Result<tumble_core::model::Inputs, CliError> {
     let mut inputs = preset::load(name)?;
     preset::apply_overrides(&mut inputs, set)?;
     Ok(inputs)
@@ -29,11 +30,11 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
     if let Some(path) = &args.plot {
         super::plot::check_path(path)?;
     }
-    let result = tumble::sim::run(&inputs, &AtomicBool::new(false))?;
+    let result = tumble_core::run(&inputs, &AtomicBool::new(false))?;
     let text = match args.shared.format {
-        Format::Table => format::summary_table(&inputs, &result.summary),
-        Format::Json => format::json(&result.summary),
-        Format::Csv => format::time_series_csv(&result.samples),
+        Format::Table => report::summary_table(&inputs, &result.summary),
+        Format::Json => report::json(&result.summary),
+        Format::Csv => report::time_series_csv(&result.samples),
     };
     emit(&text, args.shared.out.as_deref())?;
     match &args.plot {

@@ -6,9 +6,9 @@ use indicatif::{ProgressBar, ProgressStyle};
 use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::sync::atomic::AtomicBool;
-use tumble::model::{ModelKind, Root};
-use tumble::preset;
-use tumble::sim::sweep::{self, Control, SweepError};
+use tumble_core::model::{ModelKind, Root};
+use tumble_core::preset;
+use tumble_core::sweep::{self, Control, SweepError};
 
 #[derive(Debug, Clone, clap::Args)]
 #[command(

@@ -1,19 +1,19 @@
 //! A finished sweep's rows as a table for people, JSON and CSV for scripts, and a figure.
 
-use super::format::{display_width, json, name};
 use super::{CliError, plot};
 use serde::Serialize;
 use std::fmt::Write;
-use tumble::model::Inputs;
-use tumble::model::formulation::Sample;
-use tumble::preset::Field;
-use tumble::preset::fields::format_number;
-use tumble::sim::SimError;
-use tumble::sim::columns;
-use tumble::sim::summary::Summary;
-use tumble::sim::sweep::Case;
+use tumble_core::RunError;
+use tumble_core::model::Inputs;
+use tumble_core::model::formulation::Sample;
+use tumble_core::preset::Field;
+use tumble_core::preset::fields::format_number;
+use tumble_core::report::cells;
+use tumble_core::report::{display_width, json, name};
+use tumble_core::sim::summary::Summary;
+use tumble_core::sweep::Case;
 
-pub type Outcome = Result<(Summary, Vec<Sample>), SimError>;
+pub type Outcome = Result<(Summary, Vec<Sample>), RunError>;
 
 pub struct Rows<'a> {
     field: &'static Field,
@@ -28,8 +28,8 @@ pub struct Rows<'a> {
 struct JsonRow<'a> {
     param: &'a str,
     value: f64,
-    model: tumble::model::ModelKind,
-    root: tumble::model::Root,
+    model: tumble_core::model::ModelKind,
+    root: tumble_core::model::Root,
     summary: Option<&'a Summary>,
     #[serde(skip_serializing_if = "Option::is_none")]
     error: Option<String>,
@@ -144,14 +144,14 @@ impl<'a> Rows<'a> {
         if roots {
             header.push("root".into());
         }
-        header.extend(columns::HEADERS.iter().map(|h| h.to_string()));
+        header.extend(cells::HEADERS.iter().map(|h| h.to_string()));
         let mut lines = vec![header];
         let mut failures = String::new();
         for (case, result) in self.cases.iter().zip(&self.results) {
             let mut line = vec![format_number(case.value)];
             line.extend(self.settings(case));
             match result {
-                Ok((s, _)) => line.extend(columns::cells(s)),
+                Ok((s, _)) => line.extend(cells::cells(s)),
                 Err(e) => {
                     let _ = writeln!(failures, "  {}: {e}", line.join(", "));
                     line.push("failed".into());

@@ -1,8 +1,8 @@
 //! Playing the fall: a clock over the run that the charts follow with a marker and cursors.
 
 use std::time::Duration;
-use tumble::model::formulation::Sample;
-use tumble::sim::Run;
+use tumble_core::model::formulation::Sample;
+use tumble_core::sim::Run;
 
 /// Playback speeds, in simulated seconds per real second.
 pub const SPEEDS: [f64; 7] = [0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0];

@@ -8,10 +8,10 @@ use super::variant::{Overlay, Variant};
 use super::worker::{Job, Solved};
 use std::path::PathBuf;
 use std::time::Duration;
-use tumble::model::Inputs;
-use tumble::preset::fields::{self, Field, Kind, Section};
-use tumble::preset::{InputError, validate};
-use tumble::sim::Run;
+use tumble_core::model::Inputs;
+use tumble_core::preset::fields::{self, Field, Kind, Section};
+use tumble_core::preset::{InputError, validate};
+use tumble_core::sim::Run;
 
 /// How many changes `u` can take back.
 const UNDO_DEPTH: usize = 200;

@@ -2,7 +2,7 @@
 //! Every write goes through a temporary file and a rename.
 
 use std::path::{Path, PathBuf};
-use tumble::preset::EMBEDDED;
+use tumble_core::preset::EMBEDDED;
 
 /// Where `p` looks for preset files and `s` saves them, relative to the working folder.
 pub const PRESET_DIR: &str = "presets";
@@ -43,7 +43,7 @@ pub fn write(path: &Path, contents: &str) -> Result<(), String> {
         std::fs::create_dir_all(parent)
             .map_err(|e| format!("cannot create {}: {e}", parent.display()))?;
     }
-    tumble::preset::write_atomically(path, contents)
+    tumble_core::report::write_atomically(path, contents)
         .map_err(|e| format!("cannot write {}: {e}", path.display()))
 }
 

@@ -8,7 +8,7 @@ use super::sweep;
 use super::variant::Overlay;
 use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 use std::path::{Path, PathBuf};
-use tumble::preset::fields::{self, Kind};
+use tumble_core::preset::fields::{self, Kind};
 
 /// Shift, PgUp and PgDn nudge by this many steps.
 const BIG_NUDGE: i32 = 10;
@@ -117,7 +117,7 @@ fn sweep_view(app: &mut App, code: KeyCode) {
     }
 }
 
-fn primary(app: &App) -> Option<&tumble::sim::Run> {
+fn primary(app: &App) -> Option<&tumble_core::sim::Run> {
     app.shown.as_ref().and_then(Shown::primary)
 }
 
@@ -168,7 +168,7 @@ fn presets(app: &mut App, key: KeyEvent, items: Vec<String>, selected: usize) {
 }
 
 pub fn open_preset(app: &mut App, name: &str) {
-    match tumble::preset::load(name) {
+    match tumble_core::preset::load(name) {
         Ok(inputs) => {
             app.replace_inputs(inputs);
             app.source = name.to_string();
@@ -205,7 +205,7 @@ fn save(app: &mut App, name: &str) {
     if let Some(stem) = path.file_stem().and_then(|s| s.to_str()) {
         inputs.name = stem.to_string();
     }
-    write_or_ask(app, path, tumble::preset::to_toml(&inputs));
+    write_or_ask(app, path, tumble_core::preset::to_toml(&inputs));
 }
 
 fn export(app: &mut App, name: &str) {
@@ -219,7 +219,7 @@ fn export(app: &mut App, name: &str) {
     let Some(run) = primary(app) else {
         return app.complain("nothing to export yet: no run has finished");
     };
-    let csv = crate::cli::format::time_series_csv(&run.samples);
+    let csv = tumble_core::report::time_series_csv(&run.samples);
     write_or_ask(app, files::target_path(name, Path::new("."), "csv"), csv);
 }
 

@@ -1,4 +1,4 @@
-//! The terminal explorer: tune a falling body's parameters and watch it fall (issue 3).
+//! The terminal explorer: tune a falling body's parameters and watch it fall.
 //!
 //! One event channel feeds the loop: keys and resizes from the input thread, results from
 //! the solver thread, progress and results of a sweep (`w`) from the sweep pool. The loop blocks on it, so an idle explorer uses no CPU; it wakes on a
@@ -23,9 +23,10 @@ mod sweep_tests;
 #[cfg(test)]
 mod tests;
 
-use crate::cli::{CliError, TuiArgs};
 use app::App;
 use event::Event;
+use ratatui::Terminal;
+use ratatui::backend::Backend;
 use std::io::IsTerminal;
 use std::sync::Arc;
 use std::sync::mpsc::{self, Receiver, RecvTimeoutError};
@@ -36,21 +37,47 @@ use worker::Worker;
 /// Animation frames, about 30 per second.
 const FRAME: Duration = Duration::from_millis(33);
 
-pub fn open(args: TuiArgs) -> Result<(), CliError> {
-    // A bad preset is reported like any command's bad input, before the screen changes.
-    let inputs = tumble::preset::load(&args.preset)?;
-    if !(std::io::stdin().is_terminal() && std::io::stdout().is_terminal()) {
-        return Err(CliError::Usage(
-            "the explorer needs a terminal; for scripts use `tumble run` (see tumble --help)"
-                .into(),
-        ));
+/// What the explorer opens on.
+#[derive(Debug, Clone)]
+pub struct Options {
+    /// An embedded preset name or a path to a preset file.
+    pub preset: String,
+    /// Draw with plain ASCII.
+    pub ascii: bool,
+}
+
+/// Why the explorer could not open or had to stop.
+#[derive(Debug, thiserror::Error)]
+pub enum TuiError {
+    #[error(transparent)]
+    Input(#[from] tumble_core::preset::InputError),
+    #[error("the explorer needs a terminal; for scripts use `tumble run` (see tumble --help)")]
+    NoTerminal,
+    #[error("terminal error: {0}")]
+    Terminal(#[from] std::io::Error),
+}
+
+impl TuiError {
+    /// 2 for what the user can fix (a bad preset, no terminal), 1 for a terminal that failed.
+    pub fn exit_code(&self) -> u8 {
+        match self {
+            TuiError::Input(_) | TuiError::NoTerminal => 2,
+            TuiError::Terminal(_) => 1,
+        }
     }
-    let mut app = App::new(inputs, &args.preset, args.ascii);
+}
+
+pub fn open(options: Options) -> Result<(), TuiError> {
+    // A bad preset is reported like any command's bad input, before the screen changes.
+    let inputs = tumble_core::preset::load(&options.preset)?;
+    if !(std::io::stdin().is_terminal() && std::io::stdout().is_terminal()) {
+        return Err(TuiError::NoTerminal);
+    }
+    let mut app = App::new(inputs, &options.preset, options.ascii);
     let (events, inbox) = mpsc::channel();
-    let mut worker = Worker::spawn(Arc::new(tumble::sim::run), events.clone());
+    let mut worker = Worker::spawn(Arc::new(tumble_core::run), events.clone());
     let sweeper = Sweeper::new(events.clone());
-    let mut session = terminal::Session::enter()
-        .map_err(|e| CliError::Usage(format!("cannot open the terminal: {e}")))?;
+    let mut session = terminal::Session::enter()?;
     event::spawn_input_thread(events);
     run_loop(
         &mut session.terminal,
@@ -59,16 +86,18 @@ pub fn open(args: TuiArgs) -> Result<(), CliError> {
         &mut worker,
         &sweeper,
     )
-    .map_err(|e| CliError::Usage(format!("terminal error: {e}")))
+    .map_err(TuiError::Terminal)
 }
 
-fn run_loop(
-    terminal: &mut terminal::Term,
+/// The explorer's loop on any ratatui backend: the real terminal, or a `TestBackend` in tests
+/// and the benchmark. It returns when `app.quit` is set or every sender has gone.
+pub fn run_loop<B: Backend>(
+    terminal: &mut Terminal<B>,
     app: &mut App,
     inbox: &Receiver<Event>,
     worker: &mut Worker,
     sweeper: &Sweeper,
-) -> std::io::Result<()> {
+) -> Result<(), B::Error> {
     let mut last_tick = Instant::now();
     while !app.quit {
         if let Some(job) = app.take_job() {

@@ -7,10 +7,10 @@ use super::values::{compact, tidy, value_text};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Duration;
-use tumble::model::Inputs;
-use tumble::preset::fields::{self, Field};
-use tumble::sim::Run;
-use tumble::sim::sweep;
+use tumble_core::model::Inputs;
+use tumble_core::preset::fields::{self, Field};
+use tumble_core::sim::Run;
+use tumble_core::sweep;
 
 /// Nudge steps on each side of the value.
 pub const STEPS_EACH_SIDE: i32 = 5;

@@ -6,8 +6,8 @@ use super::sweep::{VALUES, values_around};
 use super::sweeper::{Swept, sweep_job};
 use super::tests::{SOLVE_TIME, key, press, screen, select, solved};
 use crossterm::event::KeyCode;
-use tumble::preset::fields;
-use tumble::sim::sweep::with_value;
+use tumble_core::preset::fields;
+use tumble_core::sweep::with_value;
 
 /// Runs the pending sweep here, as the pool would; `None` if it was not the one shown.
 fn run_sweep(app: &mut App) -> Swept {

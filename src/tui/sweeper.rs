@@ -9,9 +9,9 @@ use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
 use std::sync::mpsc::Sender;
 use std::time::{Duration, Instant};
-use tumble::model::Inputs;
-use tumble::sim::Run;
-use tumble::sim::sweep::{self, Control};
+use tumble_core::model::Inputs;
+use tumble_core::sim::Run;
+use tumble_core::sweep::{self, Control};
 
 /// The runs of one sweep, one per value, in the order of the values.
 #[derive(Debug, Clone)]

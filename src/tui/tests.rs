@@ -14,14 +14,14 @@ use std::time::Duration;
 pub(super) const SOLVE_TIME: Duration = Duration::from_micros(1234);
 
 pub(super) fn app_on(preset: &str) -> App {
-    let inputs = tumble::preset::load(preset).unwrap();
+    let inputs = tumble_core::preset::load(preset).unwrap();
     App::new(inputs, preset, false)
 }
 
 /// Runs the pending job here, as the worker would, and hands the result to the app.
 pub(super) fn finish_solve(app: &mut App) {
     let job = app.take_job().expect("a job is pending");
-    let mut solved = solve_job(&job, &AtomicBool::new(false), &tumble::sim::run).unwrap();
+    let mut solved = solve_job(&job, &AtomicBool::new(false), &tumble_core::run).unwrap();
     solved.elapsed = SOLVE_TIME;
     assert!(app.accept(solved));
 }
@@ -202,7 +202,7 @@ fn undo_takes_back_changes_in_order() {
     edit(&mut app, "initial.alpha_deg", "10");
     press(&mut app, "r");
     press(&mut app, "u");
-    assert_eq!(app.inputs.run.root, tumble::model::Root::Plus);
+    assert_eq!(app.inputs.run.root, tumble_core::model::Root::Plus);
     assert_eq!(app.inputs.initial.alpha_deg, 10.0);
     press(&mut app, "u");
     assert_eq!(app.inputs.initial.alpha_deg, 85.0);
@@ -236,7 +236,7 @@ fn nudges_step_numbers_cycle_choices_and_flip_flags() {
     press(&mut app, "+");
     assert_eq!(
         app.inputs.run.solver,
-        tumble::model::SolverKind::Rosenbrock23
+        tumble_core::model::SolverKind::Rosenbrock23
     );
     select(&mut app, "run.stop_at_ground");
     press(&mut app, "-");
@@ -264,7 +264,7 @@ fn a_stale_result_is_dropped() {
     let mut app = app_on("ariane5-frm");
     let first = app.take_job().unwrap();
     press(&mut app, "m");
-    let old = solve_job(&first, &AtomicBool::new(false), &tumble::sim::run).unwrap();
+    let old = solve_job(&first, &AtomicBool::new(false), &tumble_core::run).unwrap();
     assert!(!app.accept(old), "generation 1 was superseded");
     assert!(app.shown.is_none());
     assert!(app.solving, "still waiting for the newest job");
@@ -313,7 +313,7 @@ fn save_writes_a_preset_that_loads_back_and_asks_before_overwriting() {
         handle(app, key(KeyCode::Enter));
     };
     save(&mut app);
-    let loaded = tumble::preset::load(&path.display().to_string()).unwrap();
+    let loaded = tumble_core::preset::load(&path.display().to_string()).unwrap();
     assert_eq!(loaded.initial.alpha_deg, 12.0);
     assert_eq!(loaded.name, "mine");
     edit(&mut app, "initial.alpha_deg", "13");
@@ -321,7 +321,7 @@ fn save_writes_a_preset_that_loads_back_and_asks_before_overwriting() {
     assert!(matches!(app.mode, Mode::Overwrite { .. }));
     press(&mut app, "n");
     assert_eq!(
-        tumble::preset::load(&path.display().to_string())
+        tumble_core::preset::load(&path.display().to_string())
             .unwrap()
             .initial
             .alpha_deg,
@@ -330,7 +330,7 @@ fn save_writes_a_preset_that_loads_back_and_asks_before_overwriting() {
     save(&mut app);
     press(&mut app, "y");
     assert_eq!(
-        tumble::preset::load(&path.display().to_string())
+        tumble_core::preset::load(&path.display().to_string())
             .unwrap()
             .initial
             .alpha_deg,
@@ -359,7 +359,7 @@ fn export_writes_the_time_series_as_csv() {
     assert!(export_to(&mut app, &path));
     let csv = std::fs::read_to_string(&path).unwrap();
     std::fs::remove_dir_all(&dir).unwrap();
-    assert!(csv.starts_with(crate::cli::format::CSV_HEADER));
+    assert!(csv.starts_with(tumble_core::report::CSV_HEADER));
     let rows = app.shown.as_ref().unwrap().primary().unwrap().samples.len();
     assert_eq!(csv.lines().count(), rows + 1);
 }
@@ -417,4 +417,24 @@ fn space_plays_to_the_impact_and_stops() {
     assert_eq!(anim.t, run.unwrap().impact().unwrap().t);
     press(&mut app, "]");
     assert!(app.anim.unwrap().speed_factor() > 5.0);
+}
+
+#[test]
+fn the_real_loop_runs_on_a_test_backend_until_q() {
+    use super::event::Event;
+    use std::sync::Arc;
+    use std::sync::mpsc;
+    let mut app = app_on("ariane5-om");
+    let (events, inbox) = mpsc::channel();
+    let mut worker = super::worker::Worker::spawn(Arc::new(tumble_core::run), events.clone());
+    let sweeper = super::sweeper::Sweeper::new(events.clone());
+    // Keys queue up before the loop starts: the overlay key, then quit.
+    for c in ['b', 'q'] {
+        events.send(Event::Key(key(KeyCode::Char(c)))).unwrap();
+    }
+    let mut terminal = Terminal::new(TestBackend::new(100, 30)).unwrap();
+    super::run_loop(&mut terminal, &mut app, &inbox, &mut worker, &sweeper).unwrap();
+    assert!(app.quit);
+    assert_eq!(app.overlay, Overlay::Roots);
+    assert!(terminal.backend().to_string().contains("ariane5-om"));
 }

@@ -1,7 +1,7 @@
 //! Values as the explorer shows them: compact numbers, and what an unset option stands for.
 
 use super::app::App;
-use tumble::preset::fields::{self, Field, Kind, Step};
+use tumble_core::preset::fields::{self, Field, Kind, Step};
 
 /// The value as the pane shows it: compact numbers, and what an unset option stands for.
 pub fn value_text(app: &App, field: &Field) -> String {

@@ -1,6 +1,6 @@
 //! Which runs are on screen: the current settings alone, both roots of α‴, or both models.
 
-use tumble::model::{Inputs, ModelKind, Root};
+use tumble_core::model::{Inputs, ModelKind, Root};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Overlay {

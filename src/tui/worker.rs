@@ -10,14 +10,15 @@ use std::sync::mpsc::Sender;
 use std::sync::{Arc, Condvar, Mutex};
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
-use tumble::model::Inputs;
-use tumble::sim::{Run, SimError};
+use tumble_core::RunError;
+use tumble_core::model::Inputs;
+use tumble_core::sim::Run;
 
 /// The solver threads' name (this worker's and the sweep pool's); the panic hook leaves the
 /// terminal alone for panics on them, since both catch them and report a failed run.
 pub const THREAD_NAME: &str = "tumble-solver";
 
-pub type SolveFn = dyn Fn(&Inputs, &AtomicBool) -> Result<Run, SimError> + Send + Sync;
+pub type SolveFn = dyn Fn(&Inputs, &AtomicBool) -> Result<Run, RunError> + Send + Sync;
 
 /// What to solve: one run per variant (two when roots or models are overlaid).
 #[derive(Debug, Clone)]
@@ -148,7 +149,7 @@ pub fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
 mod tests {
     use super::*;
     use std::sync::mpsc::{self, Receiver};
-    use tumble::model::{ModelKind, Root};
+    use tumble_core::model::{ModelKind, Root};
 
     /// Generous: only a hung worker gets near it.
     const HANG: Duration = Duration::from_secs(30);
@@ -187,7 +188,7 @@ mod tests {
                 }
                 stopped_tx.lock().unwrap().send(true).unwrap();
             }
-            tumble::sim::run(inputs, &AtomicBool::new(false))
+            tumble_core::run(inputs, &AtomicBool::new(false))
         };
         let (events, inbox) = mpsc::channel();
         let mut worker = Worker::spawn(Arc::new(solve), events);
@@ -209,7 +210,7 @@ mod tests {
             if inputs.rocket.mass_kg == 1.0 {
                 panic!("boom");
             }
-            tumble::sim::run(inputs, cancel)
+            tumble_core::run(inputs, cancel)
         };
         let (events, inbox) = mpsc::channel();
         let mut worker = Worker::spawn(Arc::new(solve), events);
@@ -226,6 +227,6 @@ mod tests {
     #[test]
     fn a_raised_flag_abandons_a_real_run() {
         let cancel = AtomicBool::new(true);
-        assert!(solve_job(&job(1), &cancel, &tumble::sim::run).is_none());
+        assert!(solve_job(&job(1), &cancel, &tumble_core::run).is_none());
     }
 }

@@ -2,13 +2,13 @@
 #![allow(dead_code)]
 
 use std::sync::atomic::AtomicBool;
-use tumble::model::Inputs;
-use tumble::preset::fields;
-use tumble::sim::Run;
+use tumble_core::model::Inputs;
+use tumble_core::preset::fields;
+use tumble_core::sim::Run;
 
 /// A shipped preset with `KEY=VALUE` overrides, each checked like `--set`.
 pub fn preset_with(name: &str, sets: &[(&str, &str)]) -> Inputs {
-    let mut inputs = tumble::preset::load(name).expect("shipped preset loads");
+    let mut inputs = tumble_core::preset::load(name).expect("shipped preset loads");
     for (key, value) in sets {
         fields::set(&mut inputs, key, value).unwrap_or_else(|e| panic!("{e}"));
     }
@@ -16,7 +16,7 @@ pub fn preset_with(name: &str, sets: &[(&str, &str)]) -> Inputs {
 }
 
 pub fn run(inputs: &Inputs) -> Run {
-    tumble::sim::run(inputs, &AtomicBool::new(false)).unwrap_or_else(|e| panic!("{e}"))
+    tumble_core::run(inputs, &AtomicBool::new(false)).unwrap_or_else(|e| panic!("{e}"))
 }
 
 pub fn relative_error(actual: f64, expected: f64) -> f64 {

@@ -4,7 +4,7 @@
 use super::{DrawResult, Figure, draw_legend, font, span};
 use plotters::coord::Shift;
 use plotters::prelude::*;
-use tumble::model::formulation::Sample;
+use tumble_core::model::formulation::Sample;
 
 /// Legend entries past which only every k-th curve is named.
 const MAX_LEGEND: usize = 12;
@@ -21,14 +21,14 @@ pub struct Curves<'a> {
 
 impl<'a> Curves<'a> {
     /// The figure of one run, titled by its preset and settings.
-    pub fn single(inputs: &tumble::model::Inputs, run: &'a tumble::sim::Run) -> Self {
+    pub fn single(inputs: &tumble_core::model::Inputs, run: &'a tumble_core::sim::Run) -> Self {
         let s = &run.summary;
         Curves {
             title: format!(
                 "{}: {}, {}",
                 inputs.name,
                 s.mode.kind.label(),
-                crate::cli::format::model_label(s)
+                tumble_core::report::model_label(s)
             ),
             curves: vec![Curve {
                 label: String::new(),

@@ -4,8 +4,8 @@
 use super::{DrawResult, Figure, draw_legend, font};
 use plotters::coord::Shift;
 use plotters::prelude::*;
-use tumble::sim::map::Grid;
-use tumble::sim::mode::ModeKind;
+use tumble_core::sim::mode::ModeKind;
+use tumble_core::sweep::map::Grid;
 
 pub struct ModeMap<'a> {
     pub title: String,

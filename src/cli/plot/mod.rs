@@ -67,7 +67,7 @@ pub fn save(path: &Path, figure: &impl Figure) -> Result<(), CliError> {
         let _ = plotters::style::register_font(FAMILY, FontStyle::Normal, FONT);
     });
     // Drawn into a temporary file and renamed, so an existing figure is replaced whole.
-    let result = tumble::preset::replace_file(path, |tmp| -> DrawResult {
+    let result = tumble_core::report::replace_file(path, |tmp| -> DrawResult {
         match kind {
             Kind::Svg => {
                 let root = SVGBackend::new(tmp, figure.size()).into_drawing_area();

@@ -7,7 +7,7 @@ use ratatui::layout::Rect;
 use ratatui::style::{Color, Modifier, Style};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::Paragraph;
-use tumble::preset::fields;
+use tumble_core::preset::fields;
 
 pub fn title(frame: &mut Frame, area: Rect, app: &App, look: Look) {
     let show = |key| fields::display(&app.inputs, key).unwrap_or_default();

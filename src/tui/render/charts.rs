@@ -8,8 +8,8 @@ use ratatui::Frame;
 use ratatui::layout::Rect;
 use ratatui::style::Style;
 use ratatui::widgets::{Block, Paragraph};
-use tumble::model::formulation::Sample;
-use tumble::sim::{PointKind, Run};
+use tumble_core::model::formulation::Sample;
+use tumble_core::sim::{PointKind, Run};
 
 /// How many `*` marks the second curve carries in Unicode mode.
 const MARKS_PER_CURVE: usize = 12;

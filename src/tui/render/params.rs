@@ -9,7 +9,7 @@ use ratatui::layout::Rect;
 use ratatui::style::{Color, Modifier, Style};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Paragraph};
-use tumble::preset::fields::Field;
+use tumble_core::preset::fields::Field;
 
 /// Wide enough for the longest label (`angle of attack α₀`).
 const LABEL_WIDTH: usize = 19;

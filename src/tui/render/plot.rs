@@ -7,7 +7,7 @@ use ratatui::style::Style;
 use ratatui::symbols::Marker;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Axis, Block, Chart, Dataset, GraphType};
-use tumble::model::formulation::Sample;
+use tumble_core::model::formulation::Sample;
 
 pub struct Series {
     pub points: Vec<(f64, f64)>,

@@ -8,9 +8,9 @@ use ratatui::style::{Color, Modifier, Style};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Paragraph, Row, Table, Wrap};
 use std::time::Duration;
-use tumble::sim::Run;
-use tumble::sim::columns::opt;
-use tumble::sim::summary::Impact;
+use tumble_core::report::cells::opt;
+use tumble_core::sim::Run;
+use tumble_core::sim::summary::Impact;
 
 /// Most important first: a short pane shows the top rows. Units go in the labels so that
 /// two runs fit side by side.
@@ -84,7 +84,7 @@ fn values(run: &Run) -> [String; LABELS.len()] {
         impact(|i| format!("{:.1}", i.flight_path_deg)),
         format!("{} ({})", s.stats.steps_accepted, s.stats.steps_rejected),
         s.stats.rhs_evals.to_string(),
-        crate::cli::format::name(&s.analytic.case),
+        tumble_core::report::name(&s.analytic.case),
         s.analytic
             .epsilon_bar
             .map_or_else(|| "∞".into(), |e| format!("{e:.2e}")),

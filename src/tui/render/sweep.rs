@@ -14,10 +14,11 @@ use ratatui::style::{Color, Modifier, Style};
 use ratatui::symbols::Marker;
 use ratatui::text::{Line, Span, Text};
 use ratatui::widgets::{Block, Cell, Paragraph, Row, Table, TableState};
-use tumble::model::formulation::Sample;
-use tumble::sim::{Run, columns};
+use tumble_core::model::formulation::Sample;
+use tumble_core::report::cells;
+use tumble_core::sim::Run;
 
-/// The columns of [`columns::HEADERS`] in the order they are given room: the mode and its
+/// The columns of [`cells::HEADERS`] in the order they are given room: the mode and its
 /// metrics and the impact first, the rest where the window is wide enough.
 const PRIORITY: [usize; 9] = [0, 1, 2, 3, 6, 7, 4, 8, 5];
 const SPACING: u16 = 1;
@@ -62,17 +63,17 @@ fn value_header(view: &SweepView, look: Look) -> [String; 2] {
     [look.t(name).into_owned(), look.t(&unit).into_owned()]
 }
 
-/// Each row's cells in the order of [`columns::HEADERS`]; blank but for the mode column
+/// Each row's cells in the order of [`cells::HEADERS`]; blank but for the mode column
 /// while running or after a failed run.
 fn row_cells(view: &SweepView, row: usize, look: Look) -> [String; 9] {
-    let mut cells: [String; 9] = Default::default();
+    let mut out: [String; 9] = Default::default();
     match view.outcome(row) {
-        Some(Ok(run)) => cells = columns::cells(&run.summary),
-        Some(Err(_)) => cells[0] = "✗ failed".into(),
-        None if view.failure.is_some() => cells[0] = "✗ failed".into(),
-        None => cells[0] = "…".into(),
+        Some(Ok(run)) => out = cells::cells(&run.summary),
+        Some(Err(_)) => out[0] = "✗ failed".into(),
+        None if view.failure.is_some() => out[0] = "✗ failed".into(),
+        None => out[0] = "…".into(),
     }
-    cells.map(|c| look.t(&c).into_owned())
+    out.map(|c| look.t(&c).into_owned())
 }
 
 fn width(text: &str) -> u16 {
@@ -92,7 +93,7 @@ fn table(frame: &mut Frame, area: Rect, app: &App, view: &SweepView, look: Look)
     let cells: Vec<[String; 9]> = (0..view.values.len())
         .map(|r| row_cells(view, r, look))
         .collect();
-    let headers = columns::HEADERS.map(|h| header(h, look));
+    let headers = cells::HEADERS.map(|h| header(h, look));
     let value_header = value_header(view, look);
     let column_width = |c: usize| {
         let cells = cells.iter().map(|row| width(&row[c]));

@@ -2,10 +2,13 @@
 //! formulations, run in parallel and returned in the order of the values whatever the
 //! scheduling. `tumble sweep`, `tumble map` and the explorer all go through [`run_all`].
 
-use super::{Run, SimError};
+pub mod map;
+
+use crate::RunError;
 use crate::model::{Inputs, ModelKind, Root};
 use crate::preset::fields::{self, Kind};
 use crate::preset::{Field, InputError, validate};
+use crate::sim::Run;
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicBool, Ordering};
 
@@ -146,16 +149,16 @@ pub fn run_all<T, F>(
     jobs: &[Inputs],
     control: &Control,
     keep: F,
-) -> Result<Vec<Result<T, SimError>>, Cancelled>
+) -> Result<Vec<Result<T, RunError>>, Cancelled>
 where
     T: Send,
     F: Fn(Run) -> T + Sync,
 {
     let done = std::sync::atomic::AtomicUsize::new(0);
-    let results: Vec<Result<T, SimError>> = jobs
+    let results: Vec<Result<T, RunError>> = jobs
         .par_iter()
         .map(|inputs| {
-            let result = super::run(inputs, control.cancel).map(&keep);
+            let result = crate::run(inputs, control.cancel).map(&keep);
             (control.on_done)(done.fetch_add(1, Ordering::Relaxed) + 1);
             result
         })

@@ -7,5 +7,7 @@ pub mod direct;
 pub mod formulation;
 pub mod inputs;
 pub mod reduced;
+pub mod valid;
 
 pub use inputs::{Inputs, ModelKind, Root, SolverKind};
+pub use valid::Valid;

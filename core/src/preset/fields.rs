@@ -2,8 +2,8 @@
 //! `--set`, sweeps and the TUI's panes all read this table, so a key is described once.
 
 use super::error::InputError;
-use crate::model::Inputs;
 use crate::model::atmosphere::MAX_ALTITUDE_M;
+use crate::model::{Inputs, Valid};
 
 /// What values a number may take.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -252,7 +252,7 @@ pub fn check(field: &Field, v: f64) -> Result<(), InputError> {
 }
 
 /// Every rule of the table, then the rules that join two keys.
-pub fn validate(inputs: &Inputs) -> Result<(), InputError> {
+pub fn validate(inputs: &Inputs) -> Result<Valid<'_>, InputError> {
     for field in FIELDS {
         if let Some(v) = number(inputs, field.key) {
             check(field, v)?;
@@ -271,7 +271,7 @@ pub fn validate(inputs: &Inputs) -> Result<(), InputError> {
             ),
         });
     }
-    Ok(())
+    Ok(Valid::new_unchecked(inputs))
 }
 
 /// The value after one nudge up (`dir` = 1) or down (−1), `times` steps at once.

@@ -1,11 +1,11 @@
 //! Mode maps: the fall mode over a grid of two inputs, beside what the pendulum picture of
 //! MODEL.md §8 predicts from the initial state alone.
 
-use super::SimError;
-use super::mode::{FallMode, ModeKind};
-use super::sweep::{self, Cancelled, Control, MAX_RUNS, SweepError};
+use super::{self as sweep, Cancelled, Control, MAX_RUNS, SweepError};
+use crate::RunError;
 use crate::model::Inputs;
 use crate::model::body::Body;
+use crate::sim::mode::{FallMode, ModeKind};
 
 /// Whether the pendulum picture says the body tumbles: α̈ = q C_M(α) is a pendulum in 2α with
 /// potential U(α) = ¼ q C_Mα cos 2α, and the body goes over the top when its energy
@@ -36,7 +36,7 @@ pub fn starts_tumbling(kind: ModeKind) -> Option<bool> {
 pub struct Cell {
     pub x: f64,
     pub y: f64,
-    pub mode: Result<FallMode, SimError>,
+    pub mode: Result<FallMode, RunError>,
     pub predicted_tumbling: bool,
 }
 

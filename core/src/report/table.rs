@@ -1,41 +1,10 @@
-//! Output formats: a table for people, JSON and CSV for scripts.
+//! The summary of one run as aligned `label  value` lines, for people.
 
+use super::cells::opt;
+use super::name;
+use crate::model::{Inputs, ModelKind};
+use crate::sim::summary::Summary;
 use std::fmt::Write;
-use tumble::model::formulation::Sample;
-use tumble::model::{Inputs, ModelKind};
-pub use tumble::preset::fields::choice_name as name;
-use tumble::sim::columns::opt;
-use tumble::sim::summary::Summary;
-
-pub fn json<T: serde::Serialize>(value: &T) -> String {
-    let mut s = serde_json::to_string_pretty(value).unwrap_or_default();
-    s.push('\n');
-    s
-}
-
-pub const CSV_HEADER: &str =
-    "t_s,alpha_deg,alpha_rate_deg_s,alpha_acc_rad_s2,speed_m_s,gamma_deg,x_m,altitude_m";
-
-pub fn time_series_csv(samples: &[Sample]) -> String {
-    let mut out = String::with_capacity(80 * (samples.len() + 1));
-    out.push_str(CSV_HEADER);
-    out.push('\n');
-    for s in samples {
-        let _ = writeln!(
-            out,
-            "{},{},{},{},{},{},{},{}",
-            s.t,
-            s.alpha.to_degrees(),
-            s.alpha_rate.to_degrees(),
-            s.alpha_acc,
-            s.speed,
-            s.gamma.to_degrees(),
-            s.x,
-            s.altitude
-        );
-    }
-    out
-}
 
 /// The summary as aligned `label  value` lines.
 pub fn summary_table(inputs: &Inputs, s: &Summary) -> String {

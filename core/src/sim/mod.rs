@@ -1,19 +1,16 @@
-//! One run: inputs → time series + summary. The TUI and every command call [`run`].
+//! One run: validated inputs → time series + summary. Every front end reaches it through
+//! [`crate::run`], which validates first.
 
 pub mod analytic;
-pub mod columns;
-pub mod map;
 pub mod mode;
 mod record;
 pub mod summary;
-pub mod sweep;
 
 use crate::model::body::Body;
 use crate::model::direct::Direct;
 use crate::model::formulation::{Formulation, Sample};
 use crate::model::reduced::Reduced;
-use crate::model::{Inputs, ModelKind, SolverKind};
-use crate::preset::{InputError, validate};
+use crate::model::{Inputs, ModelKind, SolverKind, Valid};
 use crate::solver::{Dopri5, Options, Rosenbrock23, SolveError, integrate};
 use analytic::Analytic;
 pub use record::PointKind;
@@ -24,14 +21,6 @@ use summary::Summary;
 /// Accepted plus rejected steps after which a run gives up: far above what any valid preset
 /// needs at the tightest tolerance (a 200-s Ariane run takes a few hundred).
 pub const STEP_BUDGET: u64 = 2_000_000;
-
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum SimError {
-    #[error(transparent)]
-    Input(#[from] InputError),
-    #[error("the run {0}")]
-    Solve(#[from] SolveError),
-}
 
 /// The result of one run.
 #[derive(Debug, Clone, PartialEq)]
@@ -52,18 +41,18 @@ fn impact_index(kinds: &[PointKind]) -> Option<usize> {
     kinds.iter().position(|&k| k == PointKind::Impact)
 }
 
-/// Validates `inputs` and runs them; `cancel` is checked at every step.
-pub fn run(inputs: &Inputs, cancel: &AtomicBool) -> Result<Run, SimError> {
+/// Runs `inputs`; `cancel` is checked at every step.
+pub fn run(inputs: Valid, cancel: &AtomicBool) -> Result<Run, SolveError> {
     run_with_step_budget(inputs, cancel, STEP_BUDGET)
 }
 
 /// [`run`] with another step budget (accepted plus rejected steps).
 pub fn run_with_step_budget(
-    inputs: &Inputs,
+    inputs: Valid,
     cancel: &AtomicBool,
     budget: u64,
-) -> Result<Run, SimError> {
-    validate(inputs)?;
+) -> Result<Run, SolveError> {
+    let inputs = inputs.inputs();
     let body = Body::new(inputs);
     let i = &inputs.initial;
     let initial = [
@@ -89,7 +78,7 @@ fn solve<F: Formulation>(
     inputs: &Inputs,
     cancel: &AtomicBool,
     budget: u64,
-) -> Result<Run, SimError> {
+) -> Result<Run, SolveError> {
     let r = &inputs.run;
     // No step is longer than two output steps: two zeros of α̇ or C_M inside one step would
     // cancel out unseen, and a loose tolerance would then misread the fall mode (at rtol 1e-2

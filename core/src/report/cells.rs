@@ -2,7 +2,7 @@
 //! metrics, formatted for people. `tumble sweep` aligns them; the sensitivity example writes
 //! them as markdown.
 
-use super::summary::Summary;
+use crate::sim::summary::{Impact, Summary};
 
 pub const HEADERS: [&str; 9] = [
     "mode",
@@ -52,9 +52,7 @@ pub fn cells(s: &Summary) -> [String; 9] {
         (Some(lo), Some(hi)) => format!("{} … {}", fixed(lo, 3), fixed(hi, 3)),
         _ => NONE.into(),
     };
-    let impact = |f: fn(&super::summary::Impact) -> f64, digits: usize| {
-        opt(s.impact.as_ref().map(f), digits)
-    };
+    let impact = |f: fn(&Impact) -> f64, digits: usize| opt(s.impact.as_ref().map(f), digits);
     [
         mode,
         period,
