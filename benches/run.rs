@@ -1,4 +1,4 @@
-//! One 200-s run of each shipped preset with each integrator at rtol 1e-8 (issue 2's target:
+//! One 200-s run of each shipped preset with each integrator at rtol 1e-8 (the target:
 //! ≤ 100 µs per Ariane 5 run with the default integrator on one core).
 
 use criterion::{Criterion, criterion_group, criterion_main};

@@ -1,4 +1,4 @@
-//! The sweep of issue 4's performance target: 1000 values of `ariane5-om` (200-s runs, rtol
+//! The sweep behind the throughput target: 1000 values of `ariane5-om` (200-s runs, rtol
 //! 1e-8) on all cores, summaries kept as `tumble sweep` keeps them. Target: ≥ 15 000 runs/s.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};

@@ -1,4 +1,4 @@
-//! Runs against closed forms: MODEL.md §6 (small angles, constant density, `direct`), the
+//! Runs against closed forms: docs/model.md, "Small-angle analysis" (small angles, constant density, `direct`), the
 //! harmonic limit of `reduced` without drag, the ballistic limit, and the cancellation of l.
 
 mod common;

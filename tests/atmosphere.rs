@@ -1,4 +1,4 @@
-//! USSA76 against the standard's reference densities (MODEL.md §3).
+//! USSA76 against the standard's reference densities (docs/model.md, "Atmosphere").
 
 use tumble_core::model::atmosphere::{Atmosphere, ussa76_density, ussa76_temperature_pressure};
 

@@ -4,7 +4,7 @@ mod common;
 
 use common::{preset_with, relative_error, run};
 
-/// In `reduced`, q grows where s·C_M > 0 and falls where s·C_M < 0 (MODEL.md §4.1), so at
+/// In `reduced`, q grows where s·C_M > 0 and falls where s·C_M < 0 (docs/model.md, "reduced"), so at
 /// constant density V ∝ √q must follow the sign of C_M across each of its zeros.
 #[test]
 fn reduced_speed_follows_the_root_and_the_sign_of_the_moment() {

@@ -1,4 +1,4 @@
-//! The mode map of Ariane 5 over α₀ × α̇₀: the boundary the pendulum picture of MODEL.md §8
+//! The mode map of Ariane 5 over α₀ × α̇₀: the boundary the pendulum picture of docs/model.md, "Reference cases"
 //! predicts separates the simulated OM and FRM cells, except within one cell of it.
 
 use std::process::Command;

@@ -36,7 +36,7 @@ fn the_two_ariane_presets_differ_only_in_the_initial_angle() {
     om.name = frm.name.clone();
     om.description = frm.description.clone();
     assert_eq!(om, frm);
-    // MODEL.md §1 defaults, 200 s, not stopped at the ground.
+    // docs/model.md, "Inputs" defaults, 200 s, not stopped at the ground.
     assert_eq!(frm.rocket, Inputs::default().rocket);
     assert_eq!((frm.run.duration_s, frm.run.stop_at_ground), (200.0, false));
 }

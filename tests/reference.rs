@@ -1,4 +1,4 @@
-//! The reference cases of MODEL.md §8: Ariane 5, root `plus`, `reduced`, 200 s past the
+//! The reference cases of docs/model.md, "Reference cases": Ariane 5, root `plus`, `reduced`, 200 s past the
 //! ground. Mode kind exactly, period within 5 %, centre and amplitude within 1.5°, the α̇
 //! range within 5 %.
 
@@ -43,7 +43,7 @@ const fn frm(alpha_deg: &'static str, rate_deg_s: &'static str, rates: Option<(f
     }
 }
 
-/// The "this model" column of MODEL.md §8.
+/// The "this model" column of docs/model.md, "Reference cases".
 const CASES: [Case; 11] = [
     frm("85", "1", Some((0.014, 0.119))),
     frm("82", "1", None),
@@ -119,7 +119,7 @@ fn rosenbrock23_reproduces_every_reference_case() {
 
 #[test]
 fn the_cases_hold_as_the_tolerance_is_tightened() {
-    // 82° and 80° sit on either side of the tumbling threshold (MODEL.md §8 note). atol is
+    // 82° and 80° sit on either side of the tumbling threshold (docs/model.md, "Reference cases" note). atol is
     // tightened too: |α̇| ≤ 0.12 rad/s, so the default 1e-10 would govern α̇ alone.
     check_with("dopri5", "1e-11", "1e-14");
 }
@@ -148,7 +148,7 @@ fn a_loose_tolerance_still_finds_every_mode() {
 
 #[test]
 fn the_pendulum_picture_predicts_each_mode() {
-    // ½α̇₀² + ¼q₀C_Mα cos 2α₀ against the barrier −¼q₀C_Mα (MODEL.md §8 note).
+    // ½α̇₀² + ¼q₀C_Mα cos 2α₀ against the barrier −¼q₀C_Mα (docs/model.md, "Reference cases" note).
     for case in &CASES {
         let inputs = preset_with(
             "ariane5-frm",

@@ -1,4 +1,4 @@
-//! The reference cases of MODEL.md §8 come out of sweeps over α₀ and α̇₀, and a sweep's
+//! The reference cases of docs/model.md, "Reference cases" come out of sweeps over α₀ and α̇₀, and a sweep's
 //! results do not depend on how many threads ran it.
 
 use tumble_core::model::{Inputs, Root};
@@ -20,7 +20,7 @@ fn sweep(base: &Inputs, key: &str, values: &[f64], roots: &[Root]) -> Vec<Summar
         .collect()
 }
 
-/// What MODEL.md §8's "this model" column says of one case.
+/// What docs/model.md, "Reference cases"'s "this model" column says of one case.
 enum Expect {
     Om {
         period: f64,

@@ -137,7 +137,7 @@ fn character_map(base: &Inputs, (xf, yf): (&Field, &Field), g: &Grid) -> String 
     let mut out = format!(
         "{}: fall mode over {} ({}) × {} ({}); model {}, root {}\n\
          o OM   # FRM   > FRM->OM   < OM->FRM   ? undetermined   x run failed\n\
-         | and - : the boundary the pendulum picture predicts (MODEL.md §8)\n\n{} ({})\n",
+         | and - : the boundary a pendulum in 2α predicts from the initial state\n\n{} ({})\n",
         base.name,
         xf.label,
         xf.key,

@@ -1,4 +1,4 @@
-//! Aerodynamic coefficients as functions of the angle of attack (MODEL.md §2).
+//! Aerodynamic coefficients as functions of the angle of attack (docs/model.md, "Aerodynamic coefficients").
 
 use crate::solver::sign;
 use serde::{Deserialize, Serialize};
@@ -10,7 +10,7 @@ pub enum AeroKind {
     /// Valid over the whole circle of angles of attack; π-periodic.
     #[default]
     FullCircle,
-    /// Linear lift and moment, friction drag only: for validation against MODEL.md §6.
+    /// Linear lift and moment, friction drag only: for validation against docs/model.md, "Small-angle analysis".
     SmallAngle,
 }
 

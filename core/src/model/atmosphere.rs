@@ -1,8 +1,8 @@
-//! Air density: the U.S. Standard Atmosphere 1976 and a constant density (MODEL.md §3).
+//! Air density: the U.S. Standard Atmosphere 1976 and a constant density (docs/model.md, "Atmosphere").
 
 use serde::{Deserialize, Serialize};
 
-/// Sea-level gravity of the 1976 standard, also used for the free-fall frame (MODEL.md §1).
+/// Sea-level gravity of the 1976 standard, also used for the free-fall frame (docs/model.md, "Inputs").
 pub const G0: f64 = 9.80665;
 /// Highest altitude a preset may start at, and the top of the 1976 table.
 pub const MAX_ALTITUDE_M: f64 = 1_000_000.0;
@@ -123,7 +123,7 @@ fn upper_density(z_km: f64) -> f64 {
 }
 
 /// Density of the 1976 standard at geometric altitude `z` (m). Below 0 m it is the sea-level
-/// density (MODEL.md §3: runs may continue past ground contact).
+/// density (docs/model.md, "Atmosphere": runs may continue past ground contact).
 pub fn ussa76_density(z: f64) -> f64 {
     if z <= 0.0 {
         // Runs past ground contact spend most of their time here: skip the power law.

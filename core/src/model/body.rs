@@ -43,7 +43,7 @@ impl Body {
         }
     }
 
-    /// World altitude Z(t) = Z₀ − ½gt² + z of the free-fall frame (MODEL.md §4).
+    /// World altitude Z(t) = Z₀ − ½gt² + z of the free-fall frame (docs/model.md, "Equations of motion").
     #[inline]
     pub fn altitude(&self, t: f64, z: f64) -> f64 {
         self.z0 - 0.5 * G0 * t * t + z

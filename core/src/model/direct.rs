@@ -1,4 +1,4 @@
-//! The free-fall frame with V as state and drag that always decelerates (MODEL.md §4.2):
+//! The free-fall frame with V as state and drag that always decelerates (docs/model.md, "direct"):
 //! state (α, α̇, V, γ, x, z).
 
 use super::aero::{initial_sin_sign, sin_sign_after_moment_zero};

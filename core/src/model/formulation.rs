@@ -1,4 +1,4 @@
-//! The seam between the physics and the solver: each formulation (MODEL.md §4) is an ODE
+//! The seam between the physics and the solver: each formulation (docs/model.md, "Equations of motion") is an ODE
 //! system on its own six-component state that can say where it starts and what a state
 //! means physically. Adding one (e.g. `planar`, §4.3) is a new file and an enum arm in `sim`.
 

@@ -1,5 +1,5 @@
-//! Everything a run needs, in the shape of a preset file (DESIGN.md, "Preset keys").
-//! Defaults are the Ariane 5 case of MODEL.md §1 with α₀ = 85°.
+//! Everything a run needs, in the shape of a preset file (`docs/cli.md` lists every key).
+//! Defaults are the Ariane 5 case of docs/model.md, "Inputs" with α₀ = 85°.
 
 use super::aero::AeroKind;
 use super::atmosphere::AtmosphereKind;
@@ -27,7 +27,7 @@ pub struct Rocket {
     pub lift_slope_per_rad: f64,
     pub friction_drag: f64,
     pub induced_drag_factor: f64,
-    /// Pitch inertia; `None` means m R²/2, the source's choice (MODEL.md §1, note on I).
+    /// Pitch inertia; `None` means m R²/2, the source's choice (docs/model.md, "Inputs", note on I).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub inertia_kg_m2: Option<f64>,
 }

@@ -1,4 +1,4 @@
-//! The physics of MODEL.md §1–4: inputs, coefficients, atmosphere and the formulations.
+//! The physics of docs/model.md, "Inputs" to "Equations of motion": inputs, coefficients, atmosphere and the formulations.
 
 pub mod aero;
 pub mod atmosphere;

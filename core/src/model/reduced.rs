@@ -1,4 +1,4 @@
-//! The source's formulation in its regular q-form (MODEL.md §4.1): state (α, α̇, q, γ, x, z).
+//! The source's formulation in its regular q-form (docs/model.md, "reduced"): state (α, α̇, q, γ, x, z).
 
 use super::aero::{initial_sin_sign, sin_sign_after_moment_zero};
 use super::body::Body;
@@ -8,7 +8,7 @@ use super::formulation::{
 use super::inputs::Root;
 use crate::solver::{EventSpec, OdeSystem, sign};
 
-/// Divergence thresholds of MODEL.md §4.1: q a millionfold, "the speed a thousandfold". The
+/// Divergence thresholds of docs/model.md, "reduced": q a millionfold, "the speed a thousandfold". The
 /// two are the same only at constant density: V = √(2Iq/(ρSl)) can also run away while q stays
 /// bounded, when the body climbs into thin air, so both are checked.
 const Q_GROWTH_LIMIT: f64 = 1e6;

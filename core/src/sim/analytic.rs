@@ -1,4 +1,4 @@
-//! The small-angle closed form of MODEL.md §6: the regime a body is in before any
+//! The small-angle closed form of docs/model.md, "Small-angle analysis": the regime a body is in before any
 //! integration, and the exact α(t) that validates the solvers.
 
 use crate::model::body::Body;

@@ -1,4 +1,4 @@
-//! Fall-mode analysis (MODEL.md §7): does the body oscillate, tumble, or change between them?
+//! Fall-mode analysis (docs/model.md, "Fall modes"): does the body oscillate, tumble, or change between them?
 
 use crate::model::formulation::Sample;
 use serde::Serialize;

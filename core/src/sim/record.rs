@@ -1,4 +1,4 @@
-//! Collects the solution on the uniform output grid plus every event (MODEL.md §5).
+//! Collects the solution on the uniform output grid plus every event (docs/model.md, "Numerics").
 
 use crate::model::formulation::{EVENT_GROUND, EVENT_MOMENT_ZERO, State6};
 use crate::solver::{DenseOutput, Observer};

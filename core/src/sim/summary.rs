@@ -1,4 +1,4 @@
-//! The summary of one run, in the shape of `tumble run --format json` (DESIGN.md).
+//! The summary of one run, in the shape of `tumble run --format json` (`docs/cli.md`).
 
 use super::analytic::Analytic;
 use super::mode::FallMode;

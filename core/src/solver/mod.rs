@@ -1,4 +1,4 @@
-//! Integrators for `y' = f(t, y)` with dense output and event location (MODEL.md §5).
+//! Integrators for `y' = f(t, y)` with dense output and event location (docs/model.md, "Numerics").
 //!
 //! One driver ([`integrate`]) does step-size control, events, cancellation and the step
 //! budget; each method ([`Dopri5`], [`Rosenbrock23`]) only knows how to attempt one step.

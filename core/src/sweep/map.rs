@@ -1,5 +1,5 @@
 //! Mode maps: the fall mode over a grid of two inputs, beside what the pendulum picture of
-//! MODEL.md §8 predicts from the initial state alone.
+//! docs/model.md, "Reference cases" predicts from the initial state alone.
 
 use super::{self as sweep, Cancelled, Control, MAX_RUNS, SweepError};
 use crate::RunError;
@@ -9,7 +9,7 @@ use crate::sim::mode::{FallMode, ModeKind};
 
 /// Whether the pendulum picture says the body tumbles: α̈ = q C_M(α) is a pendulum in 2α with
 /// potential U(α) = ¼ q C_Mα cos 2α, and the body goes over the top when its energy
-/// ½α̇₀² + U(α₀) exceeds the barrier, max U = ¼ q₀ |C_Mα|. MODEL.md writes the barrier as
+/// ½α̇₀² + U(α₀) exceeds the barrier, max U = ¼ q₀ |C_Mα|. The usual statement writes the barrier as
 /// U(90°) = −¼ q₀ C_Mα, its value for a < 0; |C_Mα| also covers a > 0, whose barrier is at 0°.
 pub fn predicts_tumbling(inputs: &Inputs) -> bool {
     let body = Body::new(inputs);
@@ -158,7 +158,7 @@ mod tests {
 
     #[test]
     fn pendulum_picture_gives_the_modes_of_model_section_8() {
-        // (α₀, α̇₀, tumbles) from the table of MODEL.md §8.
+        // (α₀, α̇₀, tumbles) from the table of docs/model.md, "Reference cases".
         for (a, r, frm) in [
             (85.0, 1.0, true),
             (82.0, 1.0, true),

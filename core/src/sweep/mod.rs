@@ -1,4 +1,4 @@
-//! Sweeps (MODEL.md §9): one input of a base preset over many values, for one or more roots and
+//! Sweeps (docs/model.md, "Sensitivity"): one input of a base preset over many values, for one or more roots and
 //! formulations, run in parallel and returned in the order of the values whatever the
 //! scheduling. `tumble sweep`, `tumble map` and the explorer all go through [`run_all`].
 

@@ -1,5 +1,5 @@
 //! The mode map as a figure: one coloured cell per grid point and, over it, the boundary that
-//! the pendulum picture of MODEL.md §8 predicts.
+//! the pendulum picture of docs/model.md, "Reference cases" predicts.
 
 use super::{DrawResult, Figure, draw_legend, font};
 use plotters::coord::Shift;
@@ -104,7 +104,7 @@ impl Figure for ModeMap<'_> {
         let line = BLACK.stroke_width(3);
         chart
             .draw_series(boundary.into_iter().map(|p| PathElement::new(p, line)))?
-            .label("pendulum prediction (MODEL.md §8)")
+            .label("pendulum prediction")
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], line));
         draw_legend(&mut chart)
     }

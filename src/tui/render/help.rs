@@ -43,6 +43,7 @@ pub const NOTES: &[&str] = &[
      (oscillations about 7.6× slower).",
     "p lists ./presets/*.toml too; s saves there. Files are replaced whole, never half-written.",
     "V is the model's speed in the free-falling frame, not the ground speed.",
+    "OM: oscillating. FRM: tumbling. ε̄: the small-angle regime at release.",
 ];
 
 fn key_lines(look: Look, keys: &[(&str, &str)]) -> Vec<Line<'static>> {

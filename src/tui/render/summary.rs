@@ -27,7 +27,7 @@ const LABELS: [&str; 13] = [
     "steps (rejected)",
     "RHS evaluations",
     "small-angle case",
-    "ε̄ (MODEL §6)",
+    "ε̄ small-angle",
 ];
 const LABEL_WIDTH: u16 = 18;
 /// Room for the widest value (`0.014…0.119`, `FRM->OM 123s`).
