@@ -83,6 +83,8 @@ fn derived_quantities() {
     let impact = run(&light).summary.impact.expect("lands");
     let cd90 = r.friction_drag + 2.0 * PI / (4.0 + PI);
     let terminal = (2.0 * 2000.0 * G0 / (1.225 * r.area_m2() * cd90)).sqrt();
+    let ariane = (2.0 * r.mass_kg * G0 / (1.225 * r.area_m2() * cd90)).sqrt();
+    println!("- Ariane 5 broadside sea-level terminal speed: {ariane:.0} m/s");
     println!(
         "- 2-t body, 65 km, 2000 m/s, γ₀ = 30°, direct: impact at t = {:.1} s, {:.0} m/s; \
          broadside sea-level terminal speed √(2mg/(ρSC_D(90°))) = {terminal:.1} m/s\n",
