@@ -48,15 +48,26 @@ impl Tmux {
     }
 
     fn wait_for(&self, text: &str) -> String {
+        self.wait_until(|screen| screen.contains(text), &format!("showed {text:?}"))
+    }
+
+    fn wait_for_gone(&self, text: &str) -> String {
+        self.wait_until(
+            |screen| !screen.contains(text),
+            &format!("cleared {text:?}"),
+        )
+    }
+
+    fn wait_until(&self, done: impl Fn(&str) -> bool, what: &str) -> String {
         let start = Instant::now();
         loop {
             let screen = self.screen();
-            if screen.contains(text) {
+            if done(&screen) {
                 return screen;
             }
             assert!(
                 start.elapsed() < HANG,
-                "never showed {text:?}; the screen was:\n{screen}"
+                "never {what}; the screen was:\n{screen}"
             );
             std::thread::sleep(Duration::from_millis(50));
         }
@@ -100,7 +111,9 @@ fn the_explorer_solves_overlays_edits_sweeps_and_quits_cleanly() {
 
     tmux.keys(&["?"]);
     tmux.wait_for("Help");
+    // Esc and a key that follows it in the same read would arrive as Alt+key.
     tmux.keys(&["Escape"]);
+    tmux.wait_for_gone("Help ·");
 
     // α₀ = 85° tumbles: the first field of the second pane.
     tmux.keys(&["Tab", "Enter", "C-u", "85", "Enter"]);
