@@ -1,10 +1,28 @@
 //! The mode map of Ariane 5 over α₀ × α̇₀: the boundary the pendulum picture of docs/model.md, "Reference cases"
 //! predicts separates the simulated OM and FRM cells, except within one cell of it.
 
+mod common;
+
+use common::reference_cases::CASES;
 use std::process::Command;
 use std::sync::OnceLock;
+use tumble_core::sim::mode::ModeKind;
 use tumble_core::sweep::map::{self, Grid};
 use tumble_core::sweep::{Control, parse_range};
+
+#[test]
+fn the_pendulum_picture_predicts_each_reference_mode() {
+    // ½α̇₀² + ¼q₀C_Mα cos 2α₀ against the barrier −¼q₀C_Mα (docs/model.md, "Reference cases" note).
+    for case in &CASES {
+        let tumbles = map::predicts_tumbling(&case.inputs(&[]));
+        assert_eq!(
+            tumbles,
+            case.kind() == ModeKind::FullRevolution,
+            "{}",
+            case.label()
+        );
+    }
+}
 
 /// Computed once for the tests that judge it.
 fn ariane_grid() -> &'static Grid {

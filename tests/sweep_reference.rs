@@ -1,6 +1,9 @@
 //! The reference cases of docs/model.md, "Reference cases" come out of sweeps over α₀ and α̇₀, and a sweep's
 //! results do not depend on how many threads ran it.
 
+mod common;
+
+use common::reference_cases::{CASES, Case, Expect};
 use tumble_core::model::{Inputs, Root};
 use tumble_core::sim::mode::{FallMode, ModeKind};
 use tumble_core::sim::summary::Summary;
@@ -20,24 +23,13 @@ fn sweep(base: &Inputs, key: &str, values: &[f64], roots: &[Root]) -> Vec<Summar
         .collect()
 }
 
-/// What docs/model.md, "Reference cases"'s "this model" column says of one case.
-enum Expect {
-    Om {
-        period: f64,
-        centre: f64,
-        amplitude: f64,
-    },
-    Frm {
-        rate: Option<(f64, f64)>,
-    },
-}
-
-fn check(label: &str, mode: &FallMode, expect: &Expect) {
-    match *expect {
+fn check(case: &Case, mode: &FallMode) {
+    let label = case.label();
+    match case.expect {
         Expect::Om {
-            period,
-            centre,
-            amplitude,
+            period_s: period,
+            centre_deg: centre,
+            amplitude_deg: amplitude,
         } => {
             assert_eq!(mode.kind, ModeKind::Oscillatory, "{label}: {mode:?}");
             // The table rounds T to the second and the angles to the degree; α₀ = 85°, α̇₀ = 0
@@ -49,9 +41,9 @@ fn check(label: &str, mode: &FallMode, expect: &Expect) {
             let a = mode.amplitude_deg.unwrap();
             assert!((a - amplitude).abs() <= 1.0, "{label}: amplitude = {a}");
         }
-        Expect::Frm { rate } => {
+        Expect::Frm { rates_rad_s } => {
             assert_eq!(mode.kind, ModeKind::FullRevolution, "{label}: {mode:?}");
-            if let Some((lo, hi)) = rate {
+            if let Some((lo, hi)) = rates_rad_s {
                 let (l, h) = (
                     mode.alpha_rate_min_rad_s.unwrap(),
                     mode.alpha_rate_max_rad_s.unwrap(),
@@ -64,63 +56,47 @@ fn check(label: &str, mode: &FallMode, expect: &Expect) {
     }
 }
 
-fn om(period: f64, centre: f64, amplitude: f64) -> Expect {
-    Expect::Om {
-        period,
-        centre,
-        amplitude,
-    }
-}
+/// The preset starts at α̇₀ = 1°/s, the rate of most rows.
+const PRESET_RATE_DEG_S: f64 = 1.0;
 
 #[test]
 fn sweep_over_alpha0_gives_the_reference_rows() {
-    let rows = [
-        (
-            85.0,
-            Expect::Frm {
-                rate: Some((0.014, 0.119)),
-            },
-        ),
-        (82.0, Expect::Frm { rate: None }),
-        (80.0, om(138.0, 0.0, 85.0)),
-        (65.0, om(83.0, 0.0, 67.0)),
-        (45.0, om(66.0, 0.0, 46.0)),
-        (5.0, om(56.0, 0.0, 10.1)),
-        (-115.0, om(83.0, -180.0, 67.0)),
-    ];
-    let values: Vec<f64> = rows.iter().map(|r| r.0).collect();
+    assert_eq!(base().initial.alpha_rate_deg_s, PRESET_RATE_DEG_S);
+    let rows: Vec<&Case> = CASES
+        .iter()
+        .filter(|c| c.rate_deg_s == PRESET_RATE_DEG_S)
+        .collect();
+    assert_eq!(rows.len(), 7);
+    let values: Vec<f64> = rows.iter().map(|c| c.alpha_deg).collect();
     let got = sweep(&base(), "initial.alpha_deg", &values, &[]);
-    for ((alpha, expect), s) in rows.iter().zip(&got) {
-        check(&format!("α₀ = {alpha}, α̇₀ = 1"), &s.mode, expect);
+    for (case, s) in rows.iter().zip(&got) {
+        check(case, &s.mode);
     }
 }
 
 #[test]
 fn sweeps_over_alpha_rate0_give_the_reference_rows() {
-    let at_85 = [
-        (0.0, om(129.0, 0.0, 85.0)),
-        (
-            -1.0,
-            Expect::Frm {
-                rate: Some((-0.112, -0.014)),
-            },
-        ),
-    ];
-    let values: Vec<f64> = at_85.iter().map(|r| r.0).collect();
-    let got = sweep(&base(), "initial.alpha_rate_deg_s", &values, &[]);
-    for ((rate, expect), s) in at_85.iter().zip(&got) {
-        check(&format!("α₀ = 85, α̇₀ = {rate}"), &s.mode, expect);
-    }
-
-    let at_5 = [
-        (4.0, om(63.0, 0.0, 38.0)),
-        (8.0, Expect::Frm { rate: None }),
-    ];
-    let values: Vec<f64> = at_5.iter().map(|r| r.0).collect();
-    let om_base = tumble_core::preset::load("ariane5-om").unwrap();
-    let got = sweep(&om_base, "initial.alpha_rate_deg_s", &values, &[]);
-    for ((rate, expect), s) in at_5.iter().zip(&got) {
-        check(&format!("α₀ = 5, α̇₀ = {rate}"), &s.mode, expect);
+    // The other rows, one sweep over α̇₀ per α₀ they start from.
+    let others: Vec<&Case> = CASES
+        .iter()
+        .filter(|c| c.rate_deg_s != PRESET_RATE_DEG_S)
+        .collect();
+    let mut alphas: Vec<f64> = others.iter().map(|c| c.alpha_deg).collect();
+    alphas.dedup();
+    assert_eq!(alphas, [85.0, 5.0]);
+    for alpha in alphas {
+        let rows: Vec<&Case> = others
+            .iter()
+            .copied()
+            .filter(|c| c.alpha_deg == alpha)
+            .collect();
+        let values: Vec<f64> = rows.iter().map(|c| c.rate_deg_s).collect();
+        let mut at = base();
+        at.initial.alpha_deg = alpha;
+        let got = sweep(&at, "initial.alpha_rate_deg_s", &values, &[]);
+        for (case, s) in rows.iter().zip(&got) {
+            check(case, &s.mode);
+        }
     }
 }
 

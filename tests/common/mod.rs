@@ -1,6 +1,8 @@
 //! Helpers shared by the integration tests.
 #![allow(dead_code)]
 
+pub mod reference_cases;
+
 use std::sync::atomic::AtomicBool;
 use tumble_core::model::Inputs;
 use tumble_core::preset::fields;

@@ -157,24 +157,6 @@ mod tests {
     }
 
     #[test]
-    fn pendulum_picture_gives_the_modes_of_model_section_8() {
-        // (α₀, α̇₀, tumbles) from the table of docs/model.md, "Reference cases".
-        for (a, r, frm) in [
-            (85.0, 1.0, true),
-            (82.0, 1.0, true),
-            (80.0, 1.0, false),
-            (5.0, 1.0, false),
-            (-115.0, 1.0, false),
-            (85.0, 0.0, false),
-            (85.0, -1.0, true),
-            (5.0, 4.0, false),
-            (5.0, 8.0, true),
-        ] {
-            assert_eq!(predicts_tumbling(&with(a, r)), frm, "α₀ = {a}, α̇₀ = {r}");
-        }
-    }
-
-    #[test]
     fn an_unstable_body_tumbles_from_rest_at_its_barrier_side() {
         let mut i = with(80.0, 0.0);
         i.rocket.cp_cm_offset_m = 1.5;
