@@ -1,28 +1,9 @@
 //! The command-line contract of `docs/cli.md`, on the real binary.
 
+mod common;
+
+use common::binary::{Tumble, json, one_line_error, stdout, tumble};
 use serde_json::Value;
-use std::process::{Command, Output};
-
-fn tumble(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_tumble"))
-        .args(args)
-        .output()
-        .expect("binary runs")
-}
-
-fn stdout(out: &Output) -> String {
-    String::from_utf8_lossy(&out.stdout).into_owned()
-}
-
-fn stderr(out: &Output) -> String {
-    String::from_utf8_lossy(&out.stderr).into_owned()
-}
-
-fn json(args: &[&str]) -> Value {
-    let out = tumble(args);
-    assert!(out.status.success(), "{args:?}: {}", stderr(&out));
-    serde_json::from_slice(&out.stdout).expect("valid JSON")
-}
 
 fn keys(v: &Value) -> Vec<&str> {
     let mut k: Vec<&str> = v
@@ -241,13 +222,7 @@ fn bad_input_exits_2_with_one_line_naming_the_key() {
     ];
     for (args, names) in cases {
         let out = tumble(args);
-        let err = stderr(&out);
-        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
-        assert_eq!(
-            err.trim_end().lines().count(),
-            1,
-            "{args:?}: one line, got {err}"
-        );
+        let err = one_line_error(&out, 2, &format!("{args:?}"));
         assert!(err.contains(names), "{args:?}: `{err}` lacks `{names}`");
         assert!(out.stdout.is_empty());
     }
@@ -263,8 +238,7 @@ fn a_diverged_run_exits_1_and_says_when_and_why() {
         "--set",
         "initial.speed_m_s=3000",
     ]);
-    let err = stderr(&out);
-    assert_eq!(out.status.code(), Some(1), "{err}");
+    let err = one_line_error(&out, 1, "a diverging run");
     assert!(
         err.contains("diverged at t =") && err.contains("V0"),
         "{err}"
@@ -274,12 +248,9 @@ fn a_diverged_run_exits_1_and_says_when_and_why() {
 
 #[test]
 fn the_explorer_without_a_terminal_says_so_and_writes_nothing() {
-    let out = tumble(&[]);
-    assert_eq!(out.status.code(), Some(2));
+    // Keys on a pipe are not a terminal either.
+    let out = Tumble::new(&[]).stdin("q\n").output();
+    let err = one_line_error(&out, 2, "the explorer on pipes");
     assert!(out.stdout.is_empty(), "no escape codes on a pipe");
-    assert!(
-        stderr(&out).contains("needs a terminal"),
-        "{}",
-        stderr(&out)
-    );
+    assert!(err.contains("needs a terminal"), "{err}");
 }

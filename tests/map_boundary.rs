@@ -3,8 +3,8 @@
 
 mod common;
 
+use common::binary::{assert_success, stdout, tumble};
 use common::reference_cases::CASES;
-use std::process::Command;
 use std::sync::OnceLock;
 use tumble_core::sim::mode::ModeKind;
 use tumble_core::sweep::map::{self, Grid};
@@ -83,13 +83,19 @@ fn a_wrong_boundary_would_be_caught() {
 
 #[test]
 fn the_character_map_shows_modes_and_the_boundary() {
-    let out = Command::new(env!("CARGO_BIN_EXE_tumble"))
-        .args(["map", "--x", "initial.alpha_deg", "--xs", "0:180:30"])
-        .args(["--y", "initial.alpha_rate_deg_s", "--ys", "-8:8:4"])
-        .output()
-        .unwrap();
-    assert!(out.status.success());
-    let text = String::from_utf8(out.stdout).unwrap();
+    let out = tumble(&[
+        "map",
+        "--x",
+        "initial.alpha_deg",
+        "--xs",
+        "0:180:30",
+        "--y",
+        "initial.alpha_rate_deg_s",
+        "--ys",
+        "-8:8:4",
+    ]);
+    assert_success(&out, "a character map");
+    let text = stdout(&out);
     let rows: Vec<&str> = text
         .lines()
         .filter(|l| l.trim_start().starts_with(['8', '4', '0', '-']) && l.contains(['o', '#']))
@@ -106,21 +112,22 @@ fn the_character_map_shows_modes_and_the_boundary() {
 #[test]
 fn map_json_and_csv_hold_every_cell() {
     let run = |format: &str| {
-        let out = Command::new(env!("CARGO_BIN_EXE_tumble"))
-            .args([
-                "map",
-                "ariane5-om",
-                "--x",
-                "initial.alpha_deg",
-                "--xs",
-                "5,85",
-            ])
-            .args(["--y", "initial.alpha_rate_deg_s", "--ys", "1,8,-1"])
-            .args(["--format", format])
-            .output()
-            .unwrap();
-        assert!(out.status.success());
-        String::from_utf8(out.stdout).unwrap()
+        let out = tumble(&[
+            "map",
+            "ariane5-om",
+            "--x",
+            "initial.alpha_deg",
+            "--xs",
+            "5,85",
+            "--y",
+            "initial.alpha_rate_deg_s",
+            "--ys",
+            "1,8,-1",
+            "--format",
+            format,
+        ]);
+        assert_success(&out, format);
+        stdout(&out)
     };
     let json: serde_json::Value = serde_json::from_str(&run("json")).unwrap();
     assert_eq!(json["x"]["param"], "initial.alpha_deg");

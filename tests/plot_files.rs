@@ -1,7 +1,9 @@
 //! `--plot` writes valid, non-empty SVG and PNG files for `run`, `sweep` and `map`.
 
+mod common;
+
+use common::binary::{Tumble, assert_success, one_line_error};
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 fn scratch(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("tumble-plot-test-{}", std::process::id()));
@@ -11,18 +13,10 @@ fn scratch(name: &str) -> PathBuf {
     path
 }
 
-fn tumble(args: &[&str], plot: &Path) {
-    let out = Command::new(env!("CARGO_BIN_EXE_tumble"))
-        .args(args)
-        .arg("--plot")
-        .arg(plot)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+/// Runs `args` with `--plot` to `plot`, which must succeed.
+fn plot_to(args: &[&str], plot: &Path) {
+    let out = Tumble::new(args).arg("--plot").arg(plot).output();
+    assert_success(&out, &format!("{args:?}"));
 }
 
 /// Decodes the PNG whole and checks it has its size and is not one flat colour.
@@ -60,10 +54,10 @@ fn assert_svg(path: &Path, texts: &[&str]) {
 #[test]
 fn run_plots_as_svg_and_png() {
     let svg = scratch("run.svg");
-    tumble(&["run", "ariane5-om", "--format", "json"], &svg);
+    plot_to(&["run", "ariane5-om", "--format", "json"], &svg);
     assert_svg(&svg, &["trajectory", "angle of attack", "ariane5-om: OM"]);
     let png = scratch("run.png");
-    tumble(&["run", "ariane5-frm"], &png);
+    plot_to(&["run", "ariane5-frm"], &png);
     assert_png(&png, (1200, 900));
 }
 
@@ -77,10 +71,10 @@ fn sweep_plots_one_curve_per_value_with_a_legend() {
         "--values",
         "5,45,85",
     ];
-    tumble(&args, &svg);
+    plot_to(&args, &svg);
     assert_svg(&svg, &["α₀ = 5 deg", "α₀ = 45 deg", "α₀ = 85 deg", "speed"]);
     let png = scratch("sweep.PNG");
-    tumble(&args, &png);
+    plot_to(&args, &png);
     assert_png(&png, (1200, 900));
 }
 
@@ -98,25 +92,19 @@ fn map_plots_cells_and_the_predicted_boundary() {
         "-8:8:4",
     ];
     let svg = scratch("map.svg");
-    tumble(&args, &svg);
+    plot_to(&args, &svg);
     assert_svg(&svg, &["OM", "FRM", "pendulum prediction", "<rect"]);
     let png = scratch("map.png");
-    tumble(&args, &png);
+    plot_to(&args, &png);
     assert_png(&png, (1000, 760));
 }
 
 #[test]
 fn an_unwritable_plot_is_a_one_line_error_with_exit_1() {
     let dir = scratch("missing-dir");
-    let out = Command::new(env!("CARGO_BIN_EXE_tumble"))
-        .args(["run", "--plot"])
+    let out = Tumble::new(&["run", "--plot"])
         .arg(dir.join("run.png"))
-        .output()
-        .unwrap();
-    assert_eq!(out.status.code(), Some(1));
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert!(
-        err.starts_with("tumble: cannot write") && err.lines().count() == 1,
-        "{err}"
-    );
+        .output();
+    let err = one_line_error(&out, 1, "a plot into a missing folder");
+    assert!(err.starts_with("tumble: cannot write"), "{err}");
 }

@@ -1,28 +1,14 @@
 //! `tumble sweep` from the outside: each row is exactly `tumble run` for its value, the output
 //! does not depend on the thread count, and bad input is refused in one line with exit 2.
 
+mod common;
+
+use common::binary::{Tumble, assert_success, json, one_line_error, stderr, stdout, tumble};
 use serde_json::Value;
-use std::process::{Command, Output};
-
-fn tumble(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_tumble"))
-        .args(args)
-        .output()
-        .expect("tumble runs")
-}
-
-fn json(out: &Output) -> Value {
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("valid JSON")
-}
 
 #[test]
 fn each_row_is_exactly_what_run_gives_for_its_value() {
-    let rows = json(&tumble(&[
+    let rows = json(&[
         "sweep",
         "ariane5-om",
         "--param",
@@ -37,14 +23,14 @@ fn each_row_is_exactly_what_run_gives_for_its_value() {
         "run.rtol=1e-9",
         "--format",
         "json",
-    ]));
+    ]);
     let rows = rows.as_array().expect("an array");
     // Per value: reduced with each root, and direct (which has no root) once.
     assert_eq!(rows.len(), 3 * 3);
     for row in rows {
         assert_eq!(row["param"], "initial.alpha_deg");
         let (value, root, model) = (&row["value"], &row["root"], &row["model"]);
-        let one = json(&tumble(&[
+        let one = json(&[
             "run",
             "ariane5-om",
             "--set",
@@ -57,7 +43,7 @@ fn each_row_is_exactly_what_run_gives_for_its_value() {
             &format!("run.model={}", model.as_str().unwrap()),
             "--format",
             "json",
-        ]));
+        ]);
         assert_eq!(row["summary"], one, "α₀ = {value}, {root}, {model}");
         assert_eq!(row["summary"]["root"], *root);
     }
@@ -72,20 +58,21 @@ fn each_row_is_exactly_what_run_gives_for_its_value() {
 #[test]
 fn output_is_the_same_on_one_thread_and_on_several() {
     let run = |threads: &str, format: &str| {
-        let out = Command::new(env!("CARGO_BIN_EXE_tumble"))
-            .args(["sweep", "--param", "initial.alpha_rate_deg_s"])
-            .args([
-                "--range",
-                "-8:8:0.5",
-                "--roots",
-                "plus,minus",
-                "--format",
-                format,
-            ])
+        let args = [
+            "sweep",
+            "--param",
+            "initial.alpha_rate_deg_s",
+            "--range",
+            "-8:8:0.5",
+            "--roots",
+            "plus,minus",
+            "--format",
+            format,
+        ];
+        let out = Tumble::new(&args)
             .env("RAYON_NUM_THREADS", threads)
-            .output()
-            .expect("tumble runs");
-        assert!(out.status.success());
+            .output();
+        assert_success(&out, &format!("{threads} threads, {format}"));
         out.stdout
     };
     for format in ["json", "csv", "table"] {
@@ -106,7 +93,8 @@ fn csv_has_one_line_per_run_under_its_header() {
         "--format",
         "csv",
     ]);
-    let text = String::from_utf8(out.stdout).unwrap();
+    assert_success(&out, "a csv sweep");
+    let text = stdout(&out);
     let lines: Vec<&str> = text.lines().collect();
     assert_eq!(lines.len(), 3);
     let columns = lines[0].split(',').count();
@@ -120,9 +108,7 @@ fn csv_has_one_line_per_run_under_its_header() {
 /// Runs a command that must be refused: exit 2, one line on stderr containing `words`.
 fn refused(args: &[&str], words: &[&str]) {
     let out = tumble(args);
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
-    assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+    let err = one_line_error(&out, 2, &format!("{args:?}"));
     for w in words {
         assert!(err.contains(w), "{args:?}: `{err}` lacks `{w}`");
     }
@@ -222,7 +208,7 @@ fn a_failed_run_keeps_its_row_and_exits_1() {
         "json",
     ]);
     assert_eq!(out.status.code(), Some(1));
-    let err = String::from_utf8_lossy(&out.stderr);
+    let err = stderr(&out);
     assert!(
         err.contains("1 of 2 runs failed") && err.contains("initial.speed_m_s = 20000"),
         "{err}"
@@ -266,7 +252,7 @@ fn a_failed_row_keeps_every_column_and_puts_its_error_last() {
         "csv",
     ]);
     assert_eq!(out.status.code(), Some(1), "one run diverges");
-    let text = String::from_utf8_lossy(&out.stdout);
+    let text = stdout(&out);
     let rows: Vec<Vec<String>> = text.lines().map(csv_fields).collect();
     assert_eq!(rows.len(), 3);
     let width = rows[0].len();

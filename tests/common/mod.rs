@@ -1,6 +1,7 @@
 //! Helpers shared by the integration tests.
 #![allow(dead_code)]
 
+pub mod binary;
 pub mod reference_cases;
 
 use std::sync::atomic::AtomicBool;
