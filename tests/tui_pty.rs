@@ -1,7 +1,10 @@
 //! End to end: the real binary in a pseudo-terminal (a tmux pane), driven by keys and read
-//! back from the screen. Skipped, with a message, where tmux is not installed.
+//! back from the screen. Without tmux on PATH the tests are reported as ignored, and under
+//! `CI=true` they fail instead: CI must run them. libtest-mimic (harness = false) is what lets a
+//! test decide at run time that it is ignored.
 
-use std::process::Command;
+use libtest_mimic::{Arguments, Completion, Failed, Trial};
+use std::process::{Command, ExitCode};
 use std::time::{Duration, Instant};
 
 /// Only a hung program gets near this; the test asserts on screens, never on time.
@@ -87,12 +90,38 @@ fn tmux_works() -> bool {
         .is_ok_and(|o| o.status.success())
 }
 
-#[test]
+/// A pty test, run where tmux works; otherwise ignored, or failed under `CI=true`.
+fn pty_trial(name: &'static str, test: fn()) -> Trial {
+    Trial::ignorable_test(name, move || {
+        if tmux_works() {
+            test();
+            return Ok(Completion::Completed);
+        }
+        if std::env::var("CI").is_ok_and(|v| v == "true") {
+            return Err(Failed::from(
+                "tmux not found on PATH: under CI=true the explorer's pty tests must run, \
+                 so install tmux (.ci/run does)",
+            ));
+        }
+        Ok(Completion::ignored_with("tmux not found on PATH"))
+    })
+}
+
+fn main() -> ExitCode {
+    let trials = vec![
+        pty_trial(
+            "the_explorer_solves_overlays_edits_sweeps_and_quits_cleanly",
+            the_explorer_solves_overlays_edits_sweeps_and_quits_cleanly,
+        ),
+        pty_trial(
+            "a_tiny_window_says_so_instead_of_crashing",
+            a_tiny_window_says_so_instead_of_crashing,
+        ),
+    ];
+    libtest_mimic::run(&Arguments::from_args(), trials).exit_code()
+}
+
 fn the_explorer_solves_overlays_edits_sweeps_and_quits_cleanly() {
-    if !tmux_works() {
-        eprintln!("skipped: tmux is not installed, so there is no pseudo-terminal to drive");
-        return;
-    }
     let dir = std::env::temp_dir().join(format!("tumble-pty-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let command = format!(
@@ -141,12 +170,7 @@ fn the_explorer_solves_overlays_edits_sweeps_and_quits_cleanly() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
-#[test]
 fn a_tiny_window_says_so_instead_of_crashing() {
-    if !tmux_works() {
-        eprintln!("skipped: tmux is not installed, so there is no pseudo-terminal to drive");
-        return;
-    }
     let command = format!(
         "{}; echo tumble-exit=$?; sleep 30",
         env!("CARGO_BIN_EXE_tumble")
