@@ -254,3 +254,67 @@ fn the_explorer_without_a_terminal_says_so_and_writes_nothing() {
     assert!(out.stdout.is_empty(), "no escape codes on a pipe");
     assert!(err.contains("needs a terminal"), "{err}");
 }
+
+#[test]
+fn completions_cover_every_shell_and_know_the_commands_and_flags() {
+    let bash = tumble(&["completions", "bash"]);
+    assert!(bash.status.success() && bash.stderr.is_empty());
+    let script = stdout(&bash);
+    assert!(
+        script.contains("_tumble()"),
+        "a bash function: {script:.200}"
+    );
+    assert!(script.contains("sweep") && script.contains("--set"));
+    for shell in ["zsh", "fish", "elvish", "powershell"] {
+        let out = tumble(&["completions", shell]);
+        assert!(out.status.success(), "{shell}");
+        assert!(stdout(&out).contains("sweep"), "{shell}");
+    }
+}
+
+#[test]
+fn man_prints_roff_that_names_the_commands() {
+    let page = stdout(&tumble(&["man"]));
+    let lines: Vec<&str> = page.lines().collect();
+    assert!(
+        lines.first().is_some_and(|l| l.starts_with('.')),
+        "a roff request first: {page:.200}"
+    );
+    // The header, .TH NAME SECTION, comes before the first section.
+    let at = |prefix: &str| lines.iter().position(|l| l.starts_with(prefix));
+    assert!(at(".TH tumble 1 ") < at(".SH NAME"), "{page:.200}");
+    assert!(at(".TH tumble 1 ").is_some());
+    for command in [
+        "tui",
+        "run",
+        "sweep",
+        "map",
+        "presets",
+        "atmosphere",
+        "completions",
+        "man",
+    ] {
+        assert!(
+            page.contains(&format!("tumble\\-{command}(1)")),
+            "{command}"
+        );
+    }
+    // Each command listed there has its page, with its flags.
+    let run = stdout(&tumble(&["man", "run"]));
+    assert!(
+        run.contains(".TH tumble-run 1") && run.contains("\\-\\-set"),
+        "{run:.400}"
+    );
+}
+
+#[test]
+fn an_unknown_shell_or_page_exits_2_with_one_line() {
+    let out = tumble(&["completions", "tcsh"]);
+    let err = one_line_error(&out, 2, "completions tcsh");
+    assert!(err.contains("tcsh") && err.contains("bash"), "{err}");
+    assert!(out.stdout.is_empty());
+    let out = tumble(&["man", "fly"]);
+    let err = one_line_error(&out, 2, "man fly");
+    assert!(err.contains("fly") && err.contains("sweep"), "{err}");
+    assert!(out.stdout.is_empty());
+}

@@ -1,7 +1,8 @@
-//! The headless commands: run, sweep, map, presets, atmosphere. The contract scripts rely on
-//! is `docs/cli.md`.
+//! The headless commands: run, sweep, map, presets, atmosphere, and the shell completions and
+//! manual page. The contract scripts rely on is `docs/cli.md`.
 
 mod atmosphere;
+mod completions;
 mod map;
 mod plot;
 mod presets;
@@ -49,6 +50,10 @@ pub enum Headless {
     Presets,
     /// Print the air density at some altitudes.
     Atmosphere(atmosphere::AtmosphereArgs),
+    /// Print a completion script for a shell (bash, zsh, fish, elvish, powershell).
+    Completions(completions::CompletionsArgs),
+    /// Print the manual page, in roff (e.g. tumble man | man -l -).
+    Man(completions::ManArgs),
 }
 
 #[derive(Debug, Clone, clap::Args)]
@@ -124,6 +129,8 @@ pub fn dispatch(command: Headless) -> Result<(), CliError> {
         Headless::Map(a) => map::run(a),
         Headless::Presets => presets::list(),
         Headless::Atmosphere(a) => atmosphere::print(a),
+        Headless::Completions(a) => completions::completions(a),
+        Headless::Man(a) => completions::man(a),
     }
 }
 
