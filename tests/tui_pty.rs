@@ -1,7 +1,10 @@
 //! End to end: the real binary in a pseudo-terminal (a tmux pane), driven by keys and read
-//! back from the screen. Skipped, with a message, where tmux is not installed.
+//! back from the screen. Without tmux on PATH the tests are reported as ignored, and under
+//! `CI=true` they fail instead: CI must run them. libtest-mimic (harness = false) is what lets a
+//! test decide at run time that it is ignored.
 
-use std::process::Command;
+use libtest_mimic::{Arguments, Completion, Failed, Trial};
+use std::process::{Command, ExitCode};
 use std::time::{Duration, Instant};
 
 /// Only a hung program gets near this; the test asserts on screens, never on time.
@@ -48,15 +51,26 @@ impl Tmux {
     }
 
     fn wait_for(&self, text: &str) -> String {
+        self.wait_until(|screen| screen.contains(text), &format!("showed {text:?}"))
+    }
+
+    fn wait_for_gone(&self, text: &str) -> String {
+        self.wait_until(
+            |screen| !screen.contains(text),
+            &format!("cleared {text:?}"),
+        )
+    }
+
+    fn wait_until(&self, done: impl Fn(&str) -> bool, what: &str) -> String {
         let start = Instant::now();
         loop {
             let screen = self.screen();
-            if screen.contains(text) {
+            if done(&screen) {
                 return screen;
             }
             assert!(
                 start.elapsed() < HANG,
-                "never showed {text:?}; the screen was:\n{screen}"
+                "never {what}; the screen was:\n{screen}"
             );
             std::thread::sleep(Duration::from_millis(50));
         }
@@ -76,12 +90,38 @@ fn tmux_works() -> bool {
         .is_ok_and(|o| o.status.success())
 }
 
-#[test]
+/// A pty test, run where tmux works; otherwise ignored, or failed under `CI=true`.
+fn pty_trial(name: &'static str, test: fn()) -> Trial {
+    Trial::ignorable_test(name, move || {
+        if tmux_works() {
+            test();
+            return Ok(Completion::Completed);
+        }
+        if std::env::var("CI").is_ok_and(|v| v == "true") {
+            return Err(Failed::from(
+                "tmux not found on PATH: under CI=true the explorer's pty tests must run, \
+                 so install tmux (.ci/run does)",
+            ));
+        }
+        Ok(Completion::ignored_with("tmux not found on PATH"))
+    })
+}
+
+fn main() -> ExitCode {
+    let trials = vec![
+        pty_trial(
+            "the_explorer_solves_overlays_edits_sweeps_and_quits_cleanly",
+            the_explorer_solves_overlays_edits_sweeps_and_quits_cleanly,
+        ),
+        pty_trial(
+            "a_tiny_window_says_so_instead_of_crashing",
+            a_tiny_window_says_so_instead_of_crashing,
+        ),
+    ];
+    libtest_mimic::run(&Arguments::from_args(), trials).exit_code()
+}
+
 fn the_explorer_solves_overlays_edits_sweeps_and_quits_cleanly() {
-    if !tmux_works() {
-        eprintln!("skipped: tmux is not installed, so there is no pseudo-terminal to drive");
-        return;
-    }
     let dir = std::env::temp_dir().join(format!("tumble-pty-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let command = format!(
@@ -100,7 +140,9 @@ fn the_explorer_solves_overlays_edits_sweeps_and_quits_cleanly() {
 
     tmux.keys(&["?"]);
     tmux.wait_for("Help");
+    // Esc and a key that follows it in the same read would arrive as Alt+key.
     tmux.keys(&["Escape"]);
+    tmux.wait_for_gone("Help ·");
 
     // α₀ = 85° tumbles: the first field of the second pane.
     tmux.keys(&["Tab", "Enter", "C-u", "85", "Enter"]);
@@ -128,12 +170,7 @@ fn the_explorer_solves_overlays_edits_sweeps_and_quits_cleanly() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
-#[test]
 fn a_tiny_window_says_so_instead_of_crashing() {
-    if !tmux_works() {
-        eprintln!("skipped: tmux is not installed, so there is no pseudo-terminal to drive");
-        return;
-    }
     let command = format!(
         "{}; echo tumble-exit=$?; sleep 30",
         env!("CARGO_BIN_EXE_tumble")
