@@ -106,7 +106,7 @@ fn reduced_without_drag_is_harmonic_for_both_roots() {
                 s.t
             );
             assert!(
-                relative_error(s.speed, inputs.initial.speed_m_s) < 1e-12,
+                relative_error(s.frame_speed, inputs.initial.speed_m_s) < 1e-12,
                 "q stays constant"
             );
         }

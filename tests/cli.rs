@@ -101,18 +101,58 @@ fn run_without_ground_contact_reports_a_null_impact() {
 
 #[test]
 fn set_overrides_reach_the_run() {
+    let v = json(&["run", "--set", "run.root=minus", "--format", "json"]);
+    assert_eq!(
+        (v["root"].as_str(), v["model"].as_str()),
+        (Some("minus"), Some("reduced"))
+    );
+}
+
+/// Only a model with a root reports one: the others give `null`, whatever `run.root` says.
+#[test]
+fn models_without_a_root_report_a_null_root() {
+    for model in ["direct", "planar"] {
+        let set = format!("run.model={model}");
+        let v = json(&[
+            "run",
+            "--set",
+            "run.root=minus",
+            "--set",
+            &set,
+            "--format",
+            "json",
+        ]);
+        assert_eq!(v["model"].as_str(), Some(model));
+        assert!(v["root"].is_null(), "{model}: {}", v["root"]);
+        assert!(v["pitch_min_deg"].as_f64().is_some() && v["pitch_max_deg"].as_f64().is_some());
+    }
+}
+
+#[test]
+fn wind_profile_is_read_as_toml_and_refused_outside_planar() {
     let v = json(&[
         "run",
         "--set",
-        "run.root=minus",
+        "run.model=planar",
         "--set",
-        "run.model=direct",
+        "wind.profile=[[0,5],[10000,30]]",
         "--format",
         "json",
     ]);
-    assert_eq!(
-        (v["root"].as_str(), v["model"].as_str()),
-        (Some("minus"), Some("direct"))
+    assert_eq!(v["model"].as_str(), Some("planar"));
+    let out = tumble(&["run", "--set", "wind.speed_m_s=5", "--format", "json"]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("wind.speed_m_s") && err.contains("run.model = reduced"),
+        "{err}"
+    );
+    let out = tumble(&["run", "--set", "rocket.pitch_damping=-5"]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("rocket.pitch_damping") && err.contains("run.model = reduced"),
+        "{err}"
     );
 }
 

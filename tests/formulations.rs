@@ -23,9 +23,11 @@ fn reduced_speed_follows_the_root_and_the_sign_of_the_moment() {
         let mut checked = 0;
         for w in s.windows(2) {
             let (m0, m1) = (moment(w[0].alpha), moment(w[1].alpha));
-            if m0 * m1 > 0.0 && (w[1].speed - w[0].speed).abs() > 1e-9 * w[0].speed {
+            if m0 * m1 > 0.0
+                && (w[1].frame_speed - w[0].frame_speed).abs() > 1e-9 * w[0].frame_speed
+            {
                 assert_eq!(
-                    (w[1].speed - w[0].speed).signum(),
+                    (w[1].frame_speed - w[0].frame_speed).signum(),
                     sign * m0.signum(),
                     "{root} at t = {}",
                     w[0].t
@@ -66,7 +68,7 @@ fn reduced_plus_equals_direct_while_the_moment_stays_negative() {
     for (a, b) in [
         (r.alpha, d.alpha),
         (r.alpha_rate, d.alpha_rate),
-        (r.speed, d.speed),
+        (r.frame_speed, d.frame_speed),
         (r.x, d.x),
         (r.altitude, d.altitude),
     ] {

@@ -36,7 +36,7 @@ fn assemble((r, i, u, e): (RocketValues, InitialValues, RunValues, EnvValues)) -
 
 fn choices() -> impl Strategy<Value = (ModelKind, Root, SolverKind, AeroKind, AtmosphereKind)> {
     (
-        prop::sample::select(vec![ModelKind::Reduced, ModelKind::Direct]),
+        prop::sample::select(ModelKind::ALL.to_vec()),
         prop::sample::select(vec![Root::Plus, Root::Minus]),
         prop::sample::select(vec![SolverKind::Dopri5, SolverKind::Rosenbrock23]),
         prop::sample::select(vec![AeroKind::FullCircle, AeroKind::SmallAngle]),
@@ -84,10 +84,30 @@ fn inputs() -> impl Strategy<Value = Inputs> {
         number(1e-10),
         any::<bool>(),
     );
-    (rocket, initial, numbers, choices(), number(1.225)).prop_map(|(r, i, u, c, rho)| {
-        let run = (u.0, u.1, c.0, c.1, c.2, u.2, u.3, u.4);
-        assemble((r, i, run, (c.3, c.4, rho)))
+    let wind = (
+        number(10.0),
+        prop::option::of(rows(number(1e4), number(10.0))),
+        number(-5.0),
+    );
+    let base =
+        (rocket, initial, numbers, choices(), number(1.225)).prop_map(|(r, i, u, c, rho)| {
+            let run = (u.0, u.1, c.0, c.1, c.2, u.2, u.3, u.4);
+            assemble((r, i, run, (c.3, c.4, rho)))
+        });
+    (base, wind).prop_map(|(mut inputs, (speed, profile, damping))| {
+        inputs.wind.speed_m_s = speed;
+        inputs.wind.profile = profile;
+        inputs.rocket.pitch_damping = damping;
+        inputs
     })
+}
+
+/// A wind profile of up to five rows.
+fn rows(
+    altitude: impl Strategy<Value = f64>,
+    speed: impl Strategy<Value = f64>,
+) -> impl Strategy<Value = Vec<[f64; 2]>> {
+    prop::collection::vec((altitude, speed).prop_map(|(z, w)| [z, w]), 0..5)
 }
 
 /// `typical` × 10^k for k in ±`decades`: positive, within every rule, but far from typical.
@@ -123,10 +143,35 @@ fn valid_inputs() -> impl Strategy<Value = Inputs> {
         scaled(1e-10, 3.0),
         any::<bool>(),
     );
-    (rocket, initial, numbers, choices(), scaled(0.1, 3.0)).prop_map(|(r, i, u, c, rho)| {
-        let run = (u.0, u.1, c.0, c.1, c.2, u.2, u.3, u.4);
-        assemble((r, i, run, (c.3, c.4, rho)))
+    let base =
+        (rocket, initial, numbers, choices(), scaled(0.1, 3.0)).prop_map(|(r, i, u, c, rho)| {
+            let run = (u.0, u.1, c.0, c.1, c.2, u.2, u.3, u.4);
+            assemble((r, i, run, (c.3, c.4, rho)))
+        });
+    // Wind only where the model has air that moves, damping only where it has a place.
+    let wind = (
+        -100.0..100.0f64,
+        prop::option::of(rows(0.0..1e5f64, -100.0..100.0f64)),
+        prop_oneof![Just(0.0), -1e3..0.0f64],
+    );
+    (base, wind).prop_map(|(mut inputs, (speed, profile, damping))| {
+        let model = inputs.run.model;
+        if model.has_wind() {
+            inputs.wind.speed_m_s = speed;
+            inputs.wind.profile = profile.map(rising);
+        }
+        if model.has_damping() {
+            inputs.rocket.pitch_damping = damping;
+        }
+        inputs
     })
+}
+
+/// Rows with their altitudes sorted and made strictly rising.
+fn rising(mut rows: Vec<[f64; 2]>) -> Vec<[f64; 2]> {
+    rows.sort_by(|a, b| a[0].total_cmp(&b[0]));
+    rows.dedup_by(|a, b| a[0] == b[0]);
+    rows
 }
 
 fn assert_finite(run: &tumble_core::sim::Run) -> Result<(), TestCaseError> {
@@ -136,7 +181,7 @@ fn assert_finite(run: &tumble_core::sim::Run) -> Result<(), TestCaseError> {
             s.alpha,
             s.alpha_rate,
             s.alpha_acc,
-            s.speed,
+            s.frame_speed,
             s.gamma,
             s.x,
             s.altitude,
@@ -164,6 +209,8 @@ fn assert_finite(run: &tumble_core::sim::Run) -> Result<(), TestCaseError> {
         sm.alpha_acc_max_rad_s2,
         sm.gamma_min_deg,
         sm.gamma_max_deg,
+        sm.pitch_min_deg,
+        sm.pitch_max_deg,
         e.time_s,
         e.x_m,
         e.altitude_m,

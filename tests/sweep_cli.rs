@@ -32,18 +32,20 @@ fn each_row_is_exactly_what_run_gives_for_its_value() {
         "--roots",
         "plus,minus",
         "--models",
-        "reduced,direct",
+        "reduced,direct,planar",
         "--set",
         "run.rtol=1e-9",
         "--format",
         "json",
     ]));
     let rows = rows.as_array().expect("an array");
-    // Per value: reduced with each root, and direct (which has no root) once.
-    assert_eq!(rows.len(), 3 * 3);
+    // Per value: reduced with each root, and direct and planar (which have none) once each.
+    assert_eq!(rows.len(), 3 * 4);
     for row in rows {
         assert_eq!(row["param"], "initial.alpha_deg");
         let (value, root, model) = (&row["value"], &row["root"], &row["model"]);
+        // A model without a root reports `null`; it runs under any.
+        let root_name = root.as_str().unwrap_or("plus");
         let one = json(&tumble(&[
             "run",
             "ariane5-om",
@@ -52,7 +54,7 @@ fn each_row_is_exactly_what_run_gives_for_its_value() {
             "--set",
             &format!("initial.alpha_deg={value}"),
             "--set",
-            &format!("run.root={}", root.as_str().unwrap()),
+            &format!("run.root={root_name}"),
             "--set",
             &format!("run.model={}", model.as_str().unwrap()),
             "--format",
@@ -64,7 +66,9 @@ fn each_row_is_exactly_what_run_gives_for_its_value() {
     let values: Vec<f64> = rows.iter().map(|r| r["value"].as_f64().unwrap()).collect();
     assert_eq!(
         values,
-        [85.0, 85.0, 85.0, 5.0, 5.0, 5.0, -115.0, -115.0, -115.0],
+        [
+            85.0, 85.0, 85.0, 85.0, 5.0, 5.0, 5.0, 5.0, -115.0, -115.0, -115.0, -115.0
+        ],
         "value-major order"
     );
 }
@@ -159,8 +163,8 @@ fn bad_input_is_refused_in_one_line_naming_flag_value_and_rule() {
         &["--roots up", "plus, minus"],
     );
     refused(
-        &with(&["--values", "5", "--models", "planar"]),
-        &["--models planar", "reduced, direct"],
+        &with(&["--values", "5", "--models", "sideways"]),
+        &["--models sideways", "reduced, direct, planar"],
     );
     refused(
         &with(&["--values", "5", "--plot", "a.jpg"]),

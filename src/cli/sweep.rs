@@ -38,7 +38,7 @@ pub struct SweepArgs {
     #[arg(long, value_name = "plus,minus")]
     pub roots: Option<String>,
     /// The formulations to run each value with (default: the preset's).
-    #[arg(long, value_name = "reduced,direct")]
+    #[arg(long, value_name = "reduced,direct,planar")]
     pub models: Option<String>,
     #[command(flatten)]
     pub shared: Shared,
@@ -99,7 +99,11 @@ pub fn run(args: SweepArgs) -> Result<(), CliError> {
         (None, None) => unreachable!("clap requires --values or --range"),
     };
     let roots: Vec<Root> = names("--roots", args.roots.as_deref(), "plus, minus")?;
-    let models: Vec<ModelKind> = names("--models", args.models.as_deref(), "reduced, direct")?;
+    let models: Vec<ModelKind> = names(
+        "--models",
+        args.models.as_deref(),
+        &ModelKind::NAMES.join(", "),
+    )?;
     if let Some(path) = &args.plot {
         plot::check_path(path)?;
     }

@@ -29,7 +29,8 @@ struct JsonRow<'a> {
     param: &'a str,
     value: f64,
     model: tumble_core::model::ModelKind,
-    root: tumble_core::model::Root,
+    /// `null` for a model without a root, as in the summary.
+    root: Option<tumble_core::model::Root>,
     summary: Option<&'a Summary>,
     #[serde(skip_serializing_if = "Option::is_none")]
     error: Option<String>,
@@ -175,7 +176,7 @@ impl<'a> Rows<'a> {
                 param: self.field.key,
                 value: case.value,
                 model: case.model,
-                root: case.root,
+                root: case.model.has_root().then_some(case.root),
                 summary: result.as_ref().ok().map(|(s, _)| s),
                 error: result.as_ref().err().map(ToString::to_string),
             })
@@ -191,7 +192,11 @@ impl<'a> Rows<'a> {
                 self.field.key,
                 format_number(case.value),
                 name(&case.model),
-                name(&case.root)
+                if case.model.has_root() {
+                    name(&case.root)
+                } else {
+                    String::new()
+                }
             );
             let _ = match result {
                 Ok((s, _)) => {

@@ -94,7 +94,7 @@ pub fn sample_at(samples: &[Sample], t: f64) -> Option<Sample> {
         alpha: mix(a.alpha, b.alpha),
         alpha_rate: mix(a.alpha_rate, b.alpha_rate),
         alpha_acc: mix(a.alpha_acc, b.alpha_acc),
-        speed: mix(a.speed, b.speed),
+        frame_speed: mix(a.frame_speed, b.frame_speed),
         gamma: mix(a.gamma, b.gamma),
         x: mix(a.x, b.x),
         altitude: mix(a.altitude, b.altitude),

@@ -16,12 +16,15 @@ use tumble_core::sim::Run;
 /// How many changes `u` can take back.
 const UNDO_DEPTH: usize = 200;
 
+/// The panes, top to bottom. The wind keys are set in a preset or with `--set`: a fourth
+/// pane would push the run settings off a 40-row screen.
 pub const SECTIONS: [Section; 3] = [Section::Rocket, Section::Initial, Section::Run];
 
 pub fn section_title(s: Section) -> &'static str {
     match s {
         Section::Rocket => "Rocket",
         Section::Initial => "Initial conditions",
+        Section::Wind => "Wind (planar)",
         Section::Run => "Run settings",
     }
 }
@@ -77,7 +80,7 @@ pub struct App {
     pub source: String,
     undo: Vec<Inputs>,
     pub pane: usize,
-    pub cursor: [usize; 3],
+    pub cursor: [usize; SECTIONS.len()],
     pub mode: Mode,
     pub overlay: Overlay,
     pub generation: u64,
@@ -101,7 +104,7 @@ impl App {
             source: source.to_string(),
             undo: Vec::new(),
             pane: 0,
-            cursor: [0; 3],
+            cursor: [0; SECTIONS.len()],
             mode: Mode::Normal,
             overlay: Overlay::Single,
             generation: 0,
@@ -194,7 +197,9 @@ impl App {
                 Some("true")
             ))
             .to_string(),
-            Kind::Text => return self.complain(format!("{}: press Enter to edit text", field.key)),
+            Kind::Text | Kind::Rows => {
+                return self.complain(format!("{}: press Enter to edit text", field.key));
+            }
         };
         self.commit(field.key, &text);
     }

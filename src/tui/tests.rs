@@ -52,7 +52,7 @@ pub(super) fn press(app: &mut App, keys: &str) {
 
 /// Selects a field by key, moving the way a user would.
 pub(super) fn select(app: &mut App, field: &str) {
-    for _ in 0..3 {
+    for _ in 0..super::app::SECTIONS.len() {
         for _ in 0..30 {
             if app.selected_field().key == field {
                 return;

@@ -1,4 +1,4 @@
-//! Which runs are on screen: the current settings alone, both roots of α‴, or both models.
+//! Which runs are on screen: the current settings alone, both roots of α‴, or every model.
 
 use tumble_core::model::{Inputs, ModelKind, Root};
 
@@ -34,9 +34,7 @@ impl Overlay {
             Overlay::Roots => [Root::Plus, Root::Minus]
                 .map(|root| Variant { model, root })
                 .to_vec(),
-            Overlay::Models => [ModelKind::Reduced, ModelKind::Direct]
-                .map(|model| Variant { model, root })
-                .to_vec(),
+            Overlay::Models => ModelKind::ALL.map(|model| Variant { model, root }).to_vec(),
         }
     }
 
@@ -59,10 +57,7 @@ impl Overlay {
             Root::Plus => "plus",
             Root::Minus => "minus *",
         };
-        let model = match v.model {
-            ModelKind::Reduced => "reduced",
-            ModelKind::Direct => "direct",
-        };
+        let model = v.model.name();
         match self {
             Overlay::Single => format!("{model}, {root}"),
             Overlay::Roots => root.into(),

@@ -2,7 +2,8 @@
 //! multiply.
 
 use super::aero::Aero;
-use super::atmosphere::{Atmosphere, AtmosphereKind, G0};
+use super::atmosphere::{Atmosphere, AtmosphereKind};
+use super::free_fall::FreeFall;
 use super::inputs::Inputs;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -11,6 +12,8 @@ pub struct Body {
     pub area: f64,
     pub length: f64,
     pub inertia: f64,
+    /// C_mq, per rad (≤ 0 damps).
+    pub pitch_damping: f64,
     pub aero: Aero,
     pub atmosphere: Atmosphere,
     pub x0: f64,
@@ -25,6 +28,7 @@ impl Body {
             area: r.area_m2(),
             length: r.height_m,
             inertia: r.inertia(),
+            pitch_damping: r.pitch_damping,
             aero: Aero {
                 kind: inputs.aero.model,
                 lift_slope: r.lift_slope_per_rad,
@@ -43,15 +47,27 @@ impl Body {
         }
     }
 
-    /// World altitude Z(t) = Z₀ − ½gt² + z of the free-fall frame (docs/model.md, "Equations of motion").
-    #[inline]
-    pub fn altitude(&self, t: f64, z: f64) -> f64 {
-        self.z0 - 0.5 * G0 * t * t + z
+    /// The free-fall frame that starts at the initial point.
+    pub fn free_fall(&self) -> FreeFall {
+        FreeFall {
+            x0: self.x0,
+            z0: self.z0,
+        }
     }
 
+    /// Air density at world altitude `z`.
     #[inline]
-    pub fn density(&self, t: f64, z: f64) -> f64 {
-        self.atmosphere.density(self.altitude(t, z))
+    pub fn density(&self, z: f64) -> f64 {
+        self.atmosphere.density(z)
+    }
+
+    pub fn initial_density(&self) -> f64 {
+        self.density(self.z0)
+    }
+
+    /// S l² C_mq / (4I): the damping part of the pitch acceleration is this · ρ V · rate.
+    pub fn damping_per_inertia(&self) -> f64 {
+        self.area * self.length * self.length * self.pitch_damping / (4.0 * self.inertia)
     }
 
     /// q = ρ S l V² / (2I), which is α̈ / C_M.

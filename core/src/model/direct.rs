@@ -1,74 +1,91 @@
 //! The free-fall frame with V as state and drag that always decelerates (docs/model.md, "direct"):
-//! state (α, α̇, V, γ, x, z).
+//! state (α, α̇, V, γ, x, z), with pitch damping ρVSl²C_mq α̇/(4I) in the pitch balance.
 
 use super::aero::{initial_sin_sign, sin_sign_after_moment_zero};
 use super::body::Body;
-use super::formulation::{
-    EVENT_MOMENT_ZERO, Formulation, Sample, State6, frame_event, frame_sample, standard_events,
-};
+use super::formulation::{EventKind, Events, Formulation, Sample, State6, standard_events};
+use super::free_fall::FreeFall;
 use crate::solver::{EventSpec, OdeSystem};
+
+/// The state component that is this formulation's own: the frame speed V.
+const SPEED: usize = 2;
 
 #[derive(Debug, Clone)]
 pub struct Direct {
     body: Body,
-    events: [EventSpec; 3],
+    frame: FreeFall,
+    events: Events<3>,
     /// sign(sin α) on the current stretch (see `Aero::at_on_branch`).
     sin_sign: f64,
     y0: State6,
     /// S l / (2I): α̈ = this · ρ V² C_M.
     moment_per_inertia: f64,
+    /// S l² C_mq / (4I): the damping part of α̈ is this · ρ V α̇.
+    damping_per_inertia: f64,
     /// S / (2m).
     force_per_mass: f64,
 }
 
 impl Direct {
     pub fn new(body: Body, stop_at_ground: bool, initial: [f64; 4]) -> Self {
-        let [alpha, alpha_rate, speed, gamma] = initial;
+        let [alpha, alpha_rate, speed, _] = initial;
         Self {
+            frame: body.free_fall(),
             events: standard_events(stop_at_ground),
             sin_sign: initial_sin_sign(alpha, alpha_rate),
-            y0: State6::from([alpha, alpha_rate, speed, gamma, 0.0, 0.0]),
+            y0: FreeFall::initial_state(initial, speed),
             moment_per_inertia: body.q(1.0, 1.0),
+            damping_per_inertia: body.damping_per_inertia(),
             force_per_mass: body.force_per_mass(),
             body,
         }
     }
 
     #[inline]
-    fn alpha_acc(&self, rho: f64, speed: f64, moment: f64) -> f64 {
-        self.moment_per_inertia * rho * speed * speed * moment
+    fn alpha_acc(&self, rho: f64, speed: f64, moment: f64, alpha_rate: f64) -> f64 {
+        rho * speed
+            * (self.moment_per_inertia * speed * moment + self.damping_per_inertia * alpha_rate)
+    }
+
+    #[inline]
+    fn density(&self, t: f64, y: &State6) -> f64 {
+        self.body.density(self.frame.altitude(t, y))
     }
 }
 
 impl OdeSystem<6> for Direct {
     #[inline]
     fn rhs(&self, t: f64, y: &State6) -> State6 {
-        let (alpha, alpha_rate, speed, gamma) = (y[0], y[1], y[2], y[3]);
-        let rho = self.body.density(t, y[5]);
-        let c = self.body.aero.at_on_branch(alpha, self.sin_sign);
+        let speed = y[SPEED];
+        let rho = self.density(t, y);
+        let c = self
+            .body
+            .aero
+            .at_on_branch(FreeFall::alpha(y), self.sin_sign);
         let k = self.force_per_mass * rho * speed;
-        let (sg, cg) = gamma.sin_cos();
+        let (alpha_rate, x_rate, z_rate) = self.frame.kinematics(y, speed);
         State6::from([
             alpha_rate,
-            self.alpha_acc(rho, speed, c.moment),
+            self.alpha_acc(rho, speed, c.moment, alpha_rate),
             -k * speed * c.drag.abs(),
             k * c.lift,
-            speed * cg,
-            speed * sg,
+            x_rate,
+            z_rate,
         ])
     }
 
     fn events(&self) -> &[EventSpec] {
-        &self.events
+        &self.events.specs
     }
 
     fn event(&self, index: usize, t: f64, y: &State6) -> f64 {
-        frame_event(&self.body, index, t, y)
+        self.frame
+            .event(&self.body.aero, self.events.kind(index), t, y)
     }
 
     fn switch(&mut self, index: usize, _t: f64, y: &State6, _sign_after: f64) {
-        if index == EVENT_MOMENT_ZERO {
-            self.sin_sign = sin_sign_after_moment_zero(y[0], self.sin_sign);
+        if self.events.kind(index) == Some(EventKind::MomentZero) {
+            self.sin_sign = sin_sign_after_moment_zero(FreeFall::alpha(y), self.sin_sign);
         }
     }
 }
@@ -79,12 +96,17 @@ impl Formulation for Direct {
     }
 
     fn sample(&self, t: f64, y: &State6) -> Sample {
-        let rho = self.body.density(t, y[5]);
-        let acc = self.alpha_acc(rho, y[2], self.body.aero.at(y[0]).moment);
-        frame_sample(&self.body, t, y, y[2], acc)
+        let rho = self.density(t, y);
+        let moment = self.body.aero.at(FreeFall::alpha(y)).moment;
+        let acc = self.alpha_acc(rho, y[SPEED], moment, FreeFall::alpha_rate(y));
+        self.frame.sample(t, y, y[SPEED], acc)
     }
 
     fn body(&self) -> &Body {
         &self.body
+    }
+
+    fn event_kind(&self, index: usize) -> Option<EventKind> {
+        self.events.kind(index)
     }
 }

@@ -1,54 +1,84 @@
-//! The seam between the physics and the solver: each formulation (docs/model.md, "Equations of motion") is an ODE
-//! system on its own six-component state that can say where it starts and what a state
-//! means physically. Adding one (e.g. `planar`, §4.3) is a new file and an enum arm in `sim`.
+//! The seam between the physics and the solver: each formulation (docs/model.md, "Equations
+//! of motion") is an ODE system on its own six-component state that says where it starts,
+//! which events it watches (by kind) and what a state means physically. Nothing above a
+//! formulation reads its state by index. Adding one is a new file, an arm of
+//! [`super::ModelKind`] and a line in `sim::run`.
 
-use super::atmosphere::G0;
 use super::body::Body;
 use crate::solver::{Direction, EventAction, EventSpec, OdeSystem, State};
 
 pub type State6 = State<6>;
 
-/// Index of each event in `Formulation::events()`.
-pub const EVENT_MOMENT_ZERO: usize = 0;
-pub const EVENT_GROUND: usize = 1;
-pub const EVENT_TURNING_POINT: usize = 2;
+/// What an event means, whatever its place in a formulation's list.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum EventKind {
+    /// A zero of C_M(α): the reduced form's q̇ jumps there and the wake drag has a kink.
+    MomentZero,
+    /// Ground contact while falling.
+    Ground,
+    /// A zero of α̇.
+    TurningPoint,
+}
 
-/// The events every formulation watches: zeros of C_M (where the reduced form's q̇ jumps and
-/// the wake drag has a kink), ground contact while falling, and zeros of α̇.
-pub fn standard_events(stop_at_ground: bool) -> [EventSpec; 3] {
-    [
-        EventSpec {
-            action: EventAction::Switch,
-            direction: Direction::Both,
+/// A formulation's events: the solver's specs and, beside them, what each one means.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Events<const K: usize> {
+    pub specs: [EventSpec; K],
+    pub kinds: [EventKind; K],
+}
+
+impl<const K: usize> Events<K> {
+    pub fn kind(&self, index: usize) -> Option<EventKind> {
+        self.kinds.get(index).copied()
+    }
+}
+
+/// The events every formulation watches: zeros of C_M, ground contact while falling, and
+/// zeros of α̇.
+pub fn standard_events(stop_at_ground: bool) -> Events<3> {
+    let switch = EventSpec {
+        action: EventAction::Switch,
+        direction: Direction::Both,
+    };
+    let ground = EventSpec {
+        action: if stop_at_ground {
+            EventAction::Stop
+        } else {
+            EventAction::Record
         },
-        EventSpec {
-            action: if stop_at_ground {
-                EventAction::Stop
-            } else {
-                EventAction::Record
-            },
-            direction: Direction::Falling,
-        },
-        EventSpec {
-            action: EventAction::Record,
-            direction: Direction::Both,
-        },
-    ]
+        direction: Direction::Falling,
+    };
+    let record = EventSpec {
+        action: EventAction::Record,
+        direction: Direction::Both,
+    };
+    Events {
+        specs: [switch, ground, record],
+        kinds: [
+            EventKind::MomentZero,
+            EventKind::Ground,
+            EventKind::TurningPoint,
+        ],
+    }
 }
 
 /// What one state means, in SI units and radians.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Sample {
     pub t: f64,
+    /// Angle of attack: attitude minus flight-path angle, in the model's frame.
     pub alpha: f64,
     pub alpha_rate: f64,
+    /// The aerodynamic pitch acceleration (q C_M, plus damping where the model has it).
     pub alpha_acc: f64,
-    /// The model's speed V, relative to the free-fall frame.
-    pub speed: f64,
+    /// The model's speed V in its own frame: relative to the free-fall frame in `reduced`
+    /// and `direct`, relative to the air in `planar`. Not the ground speed.
+    pub frame_speed: f64,
+    /// The flight-path angle of that same velocity.
     pub gamma: f64,
     pub x: f64,
     pub altitude: f64,
-    /// World velocity (ẋ, ż − g t).
+    /// World (ground-fixed) velocity.
     pub world_vx: f64,
     pub world_vz: f64,
 }
@@ -61,38 +91,20 @@ impl Sample {
     pub fn world_flight_path(&self) -> f64 {
         self.world_vz.atan2(self.world_vx)
     }
+
+    /// The attitude θ = α + γ of the body axis above the horizontal.
+    pub fn pitch(&self) -> f64 {
+        self.alpha + self.gamma
+    }
 }
 
 pub trait Formulation: OdeSystem<6> {
     fn initial_state(&self) -> State6;
     fn sample(&self, t: f64, y: &State6) -> Sample;
     fn body(&self) -> &Body;
-}
-
-/// Fills in the parts of a sample that every formulation computes alike from
-/// (α, α̇, V, γ, x, z) in the free-fall frame.
-pub fn frame_sample(body: &Body, t: f64, y: &State6, speed: f64, alpha_acc: f64) -> Sample {
-    let (sg, cg) = y[3].sin_cos();
-    Sample {
-        t,
-        alpha: y[0],
-        alpha_rate: y[1],
-        alpha_acc,
-        speed,
-        gamma: y[3],
-        x: body.x0 + y[4],
-        altitude: body.altitude(t, y[5]),
-        world_vx: speed * cg,
-        world_vz: speed * sg - G0 * t,
-    }
-}
-
-/// The event functions shared by the formulations whose state starts with (α, α̇) and ends
-/// with the frame offsets (x, z).
-pub fn frame_event(body: &Body, index: usize, t: f64, y: &State6) -> f64 {
-    match index {
-        EVENT_MOMENT_ZERO => body.aero.moment_shape(y[0]),
-        EVENT_GROUND => body.altitude(t, y[5]),
-        _ => y[1],
-    }
+    /// What `events()[index]` means.
+    fn event_kind(&self, index: usize) -> Option<EventKind>;
+    /// Called once on the whole time series, in time order, before any analysis (a model
+    /// whose γ comes from atan2 makes it continuous here).
+    fn finish_samples(&self, _samples: &mut [Sample]) {}
 }

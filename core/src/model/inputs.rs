@@ -15,6 +15,8 @@ pub struct Inputs {
     pub run: RunSettings,
     pub aero: AeroSettings,
     pub atmosphere: AtmosphereSettings,
+    #[serde(skip_serializing_if = "WindSettings::is_calm")]
+    pub wind: WindSettings,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -30,6 +32,33 @@ pub struct Rocket {
     /// Pitch inertia; `None` means m R²/2, the source's choice (docs/model.md, "Inputs", note on I).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub inertia_kg_m2: Option<f64>,
+    /// C_mq per rad (docs/model.md, "planar"); ≤ 0 damps; `direct` and `planar` only.
+    #[serde(skip_serializing_if = "is_zero")]
+    pub pitch_damping: f64,
+}
+
+fn is_zero(v: &f64) -> bool {
+    *v == 0.0
+}
+
+/// Horizontal wind along +X (docs/model.md, "planar"): a constant speed, or a profile of
+/// (altitude m, speed m/s) rows that replaces it. `planar` only.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields, default)]
+pub struct WindSettings {
+    pub speed_m_s: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub profile: Option<Vec<[f64; 2]>>,
+}
+
+impl WindSettings {
+    /// No wind at any altitude.
+    pub fn is_calm(&self) -> bool {
+        match &self.profile {
+            Some(rows) => rows.iter().all(|r| r[1] == 0.0),
+            None => self.speed_m_s == 0.0,
+        }
+    }
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -49,6 +78,43 @@ pub enum ModelKind {
     #[default]
     Reduced,
     Direct,
+    Planar,
+}
+
+/// The one list of formulations: everything that offers a choice of model (the preset's
+/// `run.model`, sweeps, maps, the explorer's `m` and `c`) reads it from here.
+impl ModelKind {
+    /// In the order the explorer cycles and overlays them.
+    pub const ALL: [ModelKind; 3] = [ModelKind::Reduced, ModelKind::Direct, ModelKind::Planar];
+    /// The names a preset uses, in the order of [`ModelKind::ALL`].
+    pub const NAMES: [&'static str; 3] = ["reduced", "direct", "planar"];
+
+    pub fn name(self) -> &'static str {
+        Self::NAMES[self as usize]
+    }
+
+    /// Whether `run.root` means anything to this formulation.
+    pub fn has_root(self) -> bool {
+        matches!(self, ModelKind::Reduced)
+    }
+
+    /// Whether it has a place for `rocket.pitch_damping`.
+    pub fn has_damping(self) -> bool {
+        !matches!(self, ModelKind::Reduced)
+    }
+
+    /// Whether it has air that moves, for `wind.*`.
+    pub fn has_wind(self) -> bool {
+        matches!(self, ModelKind::Planar)
+    }
+
+    /// The frame the model's speed V is measured in, for chart titles.
+    pub fn speed_frame(self) -> &'static str {
+        match self {
+            ModelKind::Reduced | ModelKind::Direct => "free-fall frame",
+            ModelKind::Planar => "air-relative",
+        }
+    }
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
@@ -113,6 +179,7 @@ impl Default for Inputs {
             run: RunSettings::default(),
             aero: AeroSettings::default(),
             atmosphere: AtmosphereSettings::default(),
+            wind: WindSettings::default(),
         }
     }
 }
@@ -128,6 +195,7 @@ impl Default for Rocket {
             friction_drag: 0.05,
             induced_drag_factor: 1.24,
             inertia_kg_m2: None,
+            pitch_damping: 0.0,
         }
     }
 }

@@ -5,9 +5,13 @@ pub mod atmosphere;
 pub mod body;
 pub mod direct;
 pub mod formulation;
+pub mod free_fall;
 pub mod inputs;
+pub mod planar;
 pub mod reduced;
 pub mod valid;
+pub mod wind;
 
 pub use inputs::{Inputs, ModelKind, Root, SolverKind};
 pub use valid::Valid;
+pub use wind::Wind;

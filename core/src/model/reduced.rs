@@ -2,9 +2,8 @@
 
 use super::aero::{initial_sin_sign, sin_sign_after_moment_zero};
 use super::body::Body;
-use super::formulation::{
-    EVENT_MOMENT_ZERO, Formulation, Sample, State6, frame_event, frame_sample, standard_events,
-};
+use super::formulation::{EventKind, Events, Formulation, Sample, State6, standard_events};
+use super::free_fall::FreeFall;
 use super::inputs::Root;
 use crate::solver::{EventSpec, OdeSystem, sign};
 
@@ -14,13 +13,17 @@ use crate::solver::{EventSpec, OdeSystem, sign};
 const Q_GROWTH_LIMIT: f64 = 1e6;
 const SPEED_GROWTH_LIMIT: f64 = 1e3;
 
+/// The state component that is this formulation's own: q = ρ S l V² / (2I).
+const Q: usize = 2;
+
 #[derive(Debug, Clone)]
 pub struct Reduced {
     body: Body,
     root: f64,
     /// sign(C_M) on the current stretch between two of its zeros.
     moment_sign: f64,
-    events: [EventSpec; 3],
+    frame: FreeFall,
+    events: Events<3>,
     /// sign(sin α) on the current stretch (see `Aero::at_on_branch`).
     sin_sign: f64,
     y0: State6,
@@ -36,8 +39,8 @@ pub struct Reduced {
 
 impl Reduced {
     pub fn new(body: Body, root: Root, stop_at_ground: bool, initial: [f64; 4]) -> Self {
-        let [alpha, alpha_rate, speed, gamma] = initial;
-        let q0 = body.q(body.density(0.0, 0.0), speed);
+        let [alpha, alpha_rate, speed, _] = initial;
+        let q0 = body.q(body.initial_density(), speed);
         let aero = body.aero;
         let shape = aero.moment_shape(alpha);
         let moment_sign = if shape != 0.0 {
@@ -48,9 +51,10 @@ impl Reduced {
         Self {
             root: root.sign(),
             moment_sign,
+            frame: body.free_fall(),
             events: standard_events(stop_at_ground),
             sin_sign: initial_sin_sign(alpha, alpha_rate),
-            y0: State6::from([alpha, alpha_rate, q0, gamma, 0.0, 0.0]),
+            y0: FreeFall::initial_state(initial, q0),
             q0,
             v0: speed,
             eps_per_rho: body.epsilon(1.0),
@@ -64,14 +68,22 @@ impl Reduced {
     fn speed(&self, q: f64, rho: f64) -> f64 {
         (self.speed2_per_q_over_rho * q.max(0.0) / rho).sqrt()
     }
+
+    #[inline]
+    fn density(&self, t: f64, y: &State6) -> f64 {
+        self.body.density(self.frame.altitude(t, y))
+    }
 }
 
 impl OdeSystem<6> for Reduced {
     #[inline]
     fn rhs(&self, t: f64, y: &State6) -> State6 {
-        let (alpha, alpha_rate, q, gamma) = (y[0], y[1], y[2], y[3]);
-        let rho = self.body.density(t, y[5]);
-        let c = self.body.aero.at_on_branch(alpha, self.sin_sign);
+        let q = y[Q];
+        let rho = self.density(t, y);
+        let c = self
+            .body
+            .aero
+            .at_on_branch(FreeFall::alpha(y), self.sin_sign);
         let speed = self.speed(q, rho);
         // q̇ = s·sign(C_M)·√(2ε)|C_D| q^{3/2}; q·√|q| keeps q = 0 a fixed point if a step
         // overshoots it.
@@ -80,46 +92,47 @@ impl OdeSystem<6> for Reduced {
             * (2.0 * self.eps_per_rho * rho * q.abs()).sqrt()
             * c.drag.abs()
             * q;
-        let (sg, cg) = gamma.sin_cos();
+        let (alpha_rate, x_rate, z_rate) = self.frame.kinematics(y, speed);
         State6::from([
             alpha_rate,
             q * c.moment,
             q_rate,
             self.force_per_mass * rho * speed * c.lift,
-            speed * cg,
-            speed * sg,
+            x_rate,
+            z_rate,
         ])
     }
 
     fn events(&self) -> &[EventSpec] {
-        &self.events
+        &self.events.specs
     }
 
     fn event(&self, index: usize, t: f64, y: &State6) -> f64 {
-        frame_event(&self.body, index, t, y)
+        self.frame
+            .event(&self.body.aero, self.events.kind(index), t, y)
     }
 
     fn switch(&mut self, index: usize, _t: f64, y: &State6, sign_after: f64) {
-        if index == EVENT_MOMENT_ZERO {
+        if self.events.kind(index) == Some(EventKind::MomentZero) {
             self.moment_sign = sign(self.body.aero.moment_slope) * sign_after;
-            self.sin_sign = sin_sign_after_moment_zero(y[0], self.sin_sign);
+            self.sin_sign = sin_sign_after_moment_zero(FreeFall::alpha(y), self.sin_sign);
         }
     }
 
     fn check(&self, t: f64, y: &State6) -> Result<(), String> {
-        if y[2] > Q_GROWTH_LIMIT * self.q0 {
+        if y[Q] > Q_GROWTH_LIMIT * self.q0 {
             return Err(format!(
                 "q grew past {Q_GROWTH_LIMIT:e} times q(0) (the speed a thousandfold); \
                  this root has no bounded solution here"
             ));
         }
-        let rho = self.body.density(t, y[5]);
-        if self.speed(y[2], rho) > SPEED_GROWTH_LIMIT * self.v0 {
-            let rho0 = self.body.density(0.0, 0.0);
+        let rho = self.density(t, y);
+        if self.speed(y[Q], rho) > SPEED_GROWTH_LIMIT * self.v0 {
+            let rho0 = self.body.initial_density();
             return Err(format!(
                 "the speed V = √(2Iq/(ρSl)) grew past {SPEED_GROWTH_LIMIT:e} times V0 (q changed by a \
                  factor {}, ρ fell by a factor {}); run.model = direct ties V to neither",
-                readable_factor(y[2] / self.q0),
+                readable_factor(y[Q] / self.q0),
                 readable_factor(rho0 / rho)
             ));
         }
@@ -133,19 +146,18 @@ impl Formulation for Reduced {
     }
 
     fn sample(&self, t: f64, y: &State6) -> Sample {
-        let rho = self.body.density(t, y[5]);
-        let speed = self.speed(y[2], rho);
-        frame_sample(
-            &self.body,
-            t,
-            y,
-            speed,
-            y[2] * self.body.aero.at(y[0]).moment,
-        )
+        let rho = self.density(t, y);
+        let speed = self.speed(y[Q], rho);
+        let moment = self.body.aero.at(FreeFall::alpha(y)).moment;
+        self.frame.sample(t, y, speed, y[Q] * moment)
     }
 
     fn body(&self) -> &Body {
         &self.body
+    }
+
+    fn event_kind(&self, index: usize) -> Option<EventKind> {
+        self.events.kind(index)
     }
 }
 

@@ -3,7 +3,7 @@
 
 use super::error::InputError;
 use crate::model::atmosphere::MAX_ALTITUDE_M;
-use crate::model::{Inputs, Valid};
+use crate::model::{Inputs, ModelKind, Valid};
 
 /// What values a number may take.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -64,6 +64,8 @@ pub enum Kind {
     Choice(&'static [&'static str]),
     Flag,
     Text,
+    /// Rows of numbers, written as a TOML array of arrays (`[[0, 5], [10000, 30]]`).
+    Rows,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -71,6 +73,7 @@ pub enum Section {
     Rocket,
     Initial,
     Run,
+    Wind,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -126,6 +129,7 @@ macro_rules! fields {
     (@kind Choice($choices:expr)) => { Kind::Choice($choices) };
     (@kind Flag) => { Kind::Flag };
     (@kind Text) => { Kind::Text };
+    (@kind Rows) => { Kind::Rows };
     (@get $place:expr, Number) => { Some($place) };
     (@get $place:expr, OptionalNumber) => { $place };
     (@get $place:expr, $other:ident) => { None };
@@ -134,6 +138,7 @@ macro_rules! fields {
     (@show $place:expr, Choice) => { choice_name(&$place) };
     (@show $place:expr, Flag) => { $place.to_string() };
     (@show $place:expr, Text) => { $place.clone() };
+    (@show $place:expr, Rows) => { show_rows(&$place) };
     (@set $place:expr, Number, $field:expr, $text:expr) => { $place = parse_number($field, $text)? };
     (@set $place:expr, OptionalNumber, $field:expr, $text:expr) => {
         $place = if $text == "default" { None } else { Some(parse_number($field, $text)?) }
@@ -147,6 +152,7 @@ macro_rules! fields {
         }
     };
     (@set $place:expr, Text, $field:expr, $text:expr) => { $place = $text.to_string() };
+    (@set $place:expr, Rows, $field:expr, $text:expr) => { $place = parse_rows($field, $text)? };
 }
 
 fields! {
@@ -158,13 +164,14 @@ fields! {
     "rocket.friction_drag" => rocket.friction_drag: Number(Rule::NonNegative { max: 1e3 }, Step::Add(0.01)), Rocket, "", "friction drag C_D0";
     "rocket.induced_drag_factor" => rocket.induced_drag_factor: Number(Rule::NonNegative { max: 1e3 }, Step::Add(0.05)), Rocket, "", "induced drag K";
     "rocket.inertia_kg_m2" => rocket.inertia_kg_m2: OptionalNumber(Rule::Positive { max: 1e30 }, Step::Times(1.2)), Rocket, "kg·m²", "inertia I";
+    "rocket.pitch_damping" => rocket.pitch_damping: Number(Rule::Between { min: -1e6, max: 1e6 }, Step::Add(0.5)), Rocket, "1/rad", "pitch damping C_mq";
     "initial.alpha_deg" => initial.alpha_deg: Number(Rule::Finite, Step::Add(1.0)), Initial, "deg", "angle of attack α₀";
     "initial.alpha_rate_deg_s" => initial.alpha_rate_deg_s: Number(Rule::Finite, Step::Add(0.1)), Initial, "deg/s", "pitch rate α̇₀";
     "initial.speed_m_s" => initial.speed_m_s: Number(Rule::Positive { max: 1e5 }, Step::Add(5.0)), Initial, "m/s", "speed V₀";
     "initial.flight_path_deg" => initial.flight_path_deg: Number(Rule::Finite, Step::Add(1.0)), Initial, "deg", "flight path γ₀";
     "initial.x_m" => initial.x_m: Number(Rule::Finite, Step::Add(100.0)), Initial, "m", "downrange X₀";
     "initial.altitude_m" => initial.altitude_m: Number(Rule::NonNegative { max: MAX_ALTITUDE_M }, Step::Add(100.0)), Initial, "m", "altitude Z₀";
-    "run.model" => run.model: Choice(&["reduced", "direct"]), Run, "", "formulation";
+    "run.model" => run.model: Choice(&ModelKind::NAMES), Run, "", "formulation";
     "run.root" => run.root: Choice(&["plus", "minus"]), Run, "", "root of α‴";
     "run.solver" => run.solver: Choice(&["dopri5", "rosenbrock23"]), Run, "", "integrator";
     "run.duration_s" => run.duration_s: Number(Rule::Positive { max: 1e5 }, Step::Add(10.0)), Run, "s", "duration";
@@ -175,6 +182,8 @@ fields! {
     "aero.model" => aero.model: Choice(&["full-circle", "small-angle"]), Run, "", "coefficients";
     "atmosphere.model" => atmosphere.model: Choice(&["ussa76", "constant"]), Run, "", "atmosphere";
     "atmosphere.density_kg_m3" => atmosphere.density_kg_m3: Number(Rule::Positive { max: 1e4 }, Step::Add(0.05)), Run, "kg/m³", "constant density";
+    "wind.speed_m_s" => wind.speed_m_s: Number(Rule::Between { min: -1e4, max: 1e4 }, Step::Add(1.0)), Wind, "m/s", "wind W";
+    "wind.profile" => wind.profile: Rows, Wind, "[[m, m/s], …]", "wind profile W(Z)";
     "name" => name: Text, Run, "", "name";
     "description" => description: Text, Run, "", "description";
 }
@@ -251,6 +260,110 @@ pub fn check(field: &Field, v: f64) -> Result<(), InputError> {
     }
 }
 
+/// A wind profile as a preset writes it; `none` when there is none.
+fn show_rows(rows: &Option<Vec<[f64; 2]>>) -> String {
+    match rows {
+        None => "none".into(),
+        Some(rows) => {
+            let cells: Vec<String> = rows
+                .iter()
+                .map(|[a, b]| format!("[{}, {}]", format_number(*a), format_number(*b)))
+                .collect();
+            format!("[{}]", cells.join(", "))
+        }
+    }
+}
+
+/// Reads a `--set` value of rows as TOML; `none` or `[]` clears it.
+fn parse_rows(field: &Field, text: &str) -> Result<Option<Vec<[f64; 2]>>, InputError> {
+    #[derive(serde::Deserialize)]
+    struct Value {
+        v: Vec<[f64; 2]>,
+    }
+    if text == "none" {
+        return Ok(None);
+    }
+    let bad = |why: String| InputError::OutOfRange {
+        key: field.key.into(),
+        value: text.into(),
+        rule: format!(
+            "must be rows of [altitude m, speed m/s], e.g. [[0, 5], [10000, 30]] ({why})"
+        ),
+    };
+    let parsed: Value = toml::from_str(&format!("v = {text}"))
+        .map_err(|e| bad(e.message().trim_end().to_string()))?;
+    Ok((!parsed.v.is_empty()).then_some(parsed.v))
+}
+
+/// A wind profile's rules: finite numbers, altitudes ≥ 0 and rising strictly.
+fn check_profile(rows: &[[f64; 2]]) -> Result<(), InputError> {
+    let refuse = |k: usize, rule: &str| InputError::OutOfRange {
+        key: "wind.profile".into(),
+        value: show_rows(&Some(rows.to_vec())),
+        rule: format!("row {} {rule}", k + 1),
+    };
+    for (k, &[z, w]) in rows.iter().enumerate() {
+        if !z.is_finite() || !w.is_finite() {
+            return Err(refuse(k, "must hold finite numbers"));
+        }
+        if !(0.0..=MAX_ALTITUDE_M).contains(&z) {
+            return Err(refuse(
+                k,
+                &format!(
+                    "altitude must be ≥ 0 and ≤ {} m",
+                    format_number(MAX_ALTITUDE_M)
+                ),
+            ));
+        }
+        if k > 0 && z <= rows[k - 1][0] {
+            return Err(refuse(
+                k,
+                "altitude must be above the row before (rising strictly)",
+            ));
+        }
+        if w.abs() > MAX_WIND_M_S {
+            return Err(refuse(
+                k,
+                &format!("speed must be between -{MAX_WIND_M_S} and {MAX_WIND_M_S} m/s"),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// Largest wind speed a profile may hold, as for `wind.speed_m_s`.
+const MAX_WIND_M_S: f64 = 1e4;
+
+/// Refuses a key the chosen formulation has no place for (docs/model.md, "planar").
+fn check_model_takes(inputs: &Inputs) -> Result<(), InputError> {
+    let model = inputs.run.model;
+    let refuse = |key: &str, value: String, needs: &str| InputError::OutOfRange {
+        key: key.into(),
+        value,
+        rule: format!(
+            "must be 0 with run.model = {}, which has no place for it ({needs})",
+            model.name()
+        ),
+    };
+    let damping = inputs.rocket.pitch_damping;
+    if damping != 0.0 && !model.has_damping() {
+        return Err(refuse(
+            "rocket.pitch_damping",
+            format_number(damping),
+            "use run.model = direct or planar",
+        ));
+    }
+    let wind = &inputs.wind;
+    if !wind.is_calm() && !model.has_wind() {
+        let (key, value) = match &wind.profile {
+            Some(_) => ("wind.profile", show_rows(&wind.profile)),
+            None => ("wind.speed_m_s", format_number(wind.speed_m_s)),
+        };
+        return Err(refuse(key, value, "use run.model = planar"));
+    }
+    Ok(())
+}
+
 /// Every rule of the table, then the rules that join two keys.
 pub fn validate(inputs: &Inputs) -> Result<Valid<'_>, InputError> {
     for field in FIELDS {
@@ -258,6 +371,10 @@ pub fn validate(inputs: &Inputs) -> Result<Valid<'_>, InputError> {
             check(field, v)?;
         }
     }
+    if let Some(rows) = &inputs.wind.profile {
+        check_profile(rows)?;
+    }
+    check_model_takes(inputs)?;
     let run = &inputs.run;
     let samples = run.duration_s / run.output_step_s;
     if samples > MAX_SAMPLES {

@@ -18,7 +18,7 @@ pub fn time_series_csv(samples: &[Sample]) -> String {
             s.alpha.to_degrees(),
             s.alpha_rate.to_degrees(),
             s.alpha_acc,
-            s.speed,
+            s.frame_speed,
             s.gamma.to_degrees(),
             s.x,
             s.altitude

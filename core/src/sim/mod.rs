@@ -9,8 +9,9 @@ pub mod summary;
 use crate::model::body::Body;
 use crate::model::direct::Direct;
 use crate::model::formulation::{Formulation, Sample};
+use crate::model::planar::Planar;
 use crate::model::reduced::Reduced;
-use crate::model::{Inputs, ModelKind, SolverKind, Valid};
+use crate::model::{Inputs, ModelKind, SolverKind, Valid, Wind};
 use crate::solver::{Dopri5, Options, Rosenbrock23, SolveError, integrate};
 use analytic::Analytic;
 pub use record::PointKind;
@@ -54,13 +55,7 @@ pub fn run_with_step_budget(
 ) -> Result<Run, SolveError> {
     let inputs = inputs.inputs();
     let body = Body::new(inputs);
-    let i = &inputs.initial;
-    let initial = [
-        i.alpha_deg.to_radians(),
-        i.alpha_rate_deg_s.to_radians(),
-        i.speed_m_s,
-        i.flight_path_deg.to_radians(),
-    ];
+    let initial = initial_of(inputs);
     let stop = inputs.run.stop_at_ground;
     match inputs.run.model {
         ModelKind::Reduced => solve(
@@ -70,7 +65,46 @@ pub fn run_with_step_budget(
             budget,
         ),
         ModelKind::Direct => solve(Direct::new(body, stop, initial), inputs, cancel, budget),
+        ModelKind::Planar => {
+            let wind = Wind::new(&inputs.wind);
+            solve(
+                Planar::new(body, wind, stop, initial),
+                inputs,
+                cancel,
+                budget,
+            )
+        }
     }
+}
+
+/// `planar` with another g: a test hook for docs/model.md, "planar" (g → 0 against
+/// `direct`), not an input.
+#[doc(hidden)]
+pub fn run_planar_with_gravity(
+    inputs: Valid,
+    gravity: f64,
+    cancel: &AtomicBool,
+) -> Result<Run, SolveError> {
+    let inputs = inputs.inputs();
+    let sys = Planar::with_gravity(
+        Body::new(inputs),
+        Wind::new(&inputs.wind),
+        inputs.run.stop_at_ground,
+        initial_of(inputs),
+        gravity,
+    );
+    solve(sys, inputs, cancel, STEP_BUDGET)
+}
+
+/// (α₀, α̇₀, V₀, γ₀) in radians and m/s.
+fn initial_of(inputs: &Inputs) -> [f64; 4] {
+    let i = &inputs.initial;
+    [
+        i.alpha_deg.to_radians(),
+        i.alpha_rate_deg_s.to_radians(),
+        i.speed_m_s,
+        i.flight_path_deg.to_radians(),
+    ]
 }
 
 fn solve<F: Formulation>(
@@ -88,7 +122,8 @@ fn solve<F: Formulation>(
         max_step: 2.0 * r.output_step_s,
         ..Options::adaptive(r.rtol, r.atol)
     };
-    let mut recorder = Recorder::new(r.output_step_s, r.duration_s);
+    let kinds = (0..sys.events().len()).map(|i| sys.event_kind(i)).collect();
+    let mut recorder = Recorder::new(r.output_step_s, r.duration_s, kinds);
     let y0 = sys.initial_state();
     let initial = sys.sample(0.0, &y0);
     // A body that starts on the ground moving down has landed at t = 0.
@@ -119,7 +154,8 @@ fn solve<F: Formulation>(
         ),
     }?;
     let points = recorder.finish(outcome.t, outcome.y);
-    let samples: Vec<Sample> = points.iter().map(|(t, y, _)| sys.sample(*t, y)).collect();
+    let mut samples: Vec<Sample> = points.iter().map(|(t, y, _)| sys.sample(*t, y)).collect();
+    sys.finish_samples(&mut samples);
     let mut kinds: Vec<PointKind> = points.iter().map(|p| p.2).collect();
     if lands_at_start {
         kinds[0] = PointKind::Impact;
@@ -129,7 +165,7 @@ fn solve<F: Formulation>(
         .collect();
     let fall_mode = mode::analyse(&samples, &turning);
     let body = sys.body();
-    let analytic = Analytic::new(body, body.density(0.0, 0.0));
+    let analytic = Analytic::new(body, body.initial_density());
     let impact = impact_index(&kinds).map(|i| &samples[i]);
     let summary = Summary::new(
         (r.model, r.root, r.solver),

@@ -1,6 +1,6 @@
 //! Collects the solution on the uniform output grid plus every event (docs/model.md, "Numerics").
 
-use crate::model::formulation::{EVENT_GROUND, EVENT_MOMENT_ZERO, State6};
+use crate::model::formulation::{EventKind, State6};
 use crate::solver::{DenseOutput, Observer};
 
 /// Why a point is in the time series.
@@ -17,17 +17,20 @@ pub struct Recorder {
     step: f64,
     next: u64,
     last: u64,
+    /// What each of the system's events means, by index.
+    kinds: Vec<Option<EventKind>>,
     pub points: Vec<(f64, State6, PointKind)>,
 }
 
 impl Recorder {
-    pub fn new(step: f64, duration: f64) -> Self {
+    pub fn new(step: f64, duration: f64, kinds: Vec<Option<EventKind>>) -> Self {
         // The small allowance keeps t = duration on the grid despite rounding in duration/step.
         let last = (duration / step * (1.0 + 1e-12)).floor() as u64;
         Self {
             step,
             next: 0,
             last,
+            kinds,
             points: Vec::with_capacity(last as usize + 64),
         }
     }
@@ -55,10 +58,12 @@ impl Observer<6> for Recorder {
     }
 
     fn event(&mut self, index: usize, t: f64, y: &State6) {
-        let kind = match index {
-            EVENT_MOMENT_ZERO => PointKind::MomentZero,
-            EVENT_GROUND => PointKind::Impact,
-            _ => PointKind::TurningPoint,
+        let kind = match self.kinds.get(index).copied().flatten() {
+            Some(EventKind::MomentZero) => PointKind::MomentZero,
+            Some(EventKind::Ground) => PointKind::Impact,
+            Some(EventKind::TurningPoint) => PointKind::TurningPoint,
+            // An event the formulation does not name is not part of the time series.
+            None => return,
         };
         self.points.push((t, *y, kind));
     }

@@ -38,13 +38,17 @@ pub struct End {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Summary {
     pub model: ModelKind,
-    pub root: Root,
+    /// `None` (JSON `null`) for a formulation that has no root.
+    pub root: Option<Root>,
     pub solver: SolverKind,
     pub mode: FallMode,
     pub alpha_acc_max_rad_s2: f64,
     pub analytic: Analytic,
     pub gamma_min_deg: f64,
     pub gamma_max_deg: f64,
+    /// Range of the attitude θ = α + γ.
+    pub pitch_min_deg: f64,
+    pub pitch_max_deg: f64,
     pub impact: Option<Impact>,
     pub end: End,
     pub stats: Stats,
@@ -61,14 +65,11 @@ impl Summary {
         stats: Stats,
     ) -> Self {
         let last = samples.last().copied().unwrap_or_default();
-        let (gamma_min, gamma_max) = samples
-            .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), s| {
-                (lo.min(s.gamma), hi.max(s.gamma))
-            });
+        let (gamma_min, gamma_max) = range(samples.iter().map(|s| s.gamma));
+        let (pitch_min, pitch_max) = range(samples.iter().map(Sample::pitch));
         Self {
             model: settings.0,
-            root: settings.1,
+            root: settings.0.has_root().then_some(settings.1),
             solver: settings.2,
             mode,
             alpha_acc_max_rad_s2: samples
@@ -78,15 +79,23 @@ impl Summary {
             analytic,
             gamma_min_deg: gamma_min.to_degrees(),
             gamma_max_deg: gamma_max.to_degrees(),
+            pitch_min_deg: pitch_min.to_degrees(),
+            pitch_max_deg: pitch_max.to_degrees(),
             impact: impact.map(Impact::from_sample),
             end: End {
                 time_s: last.t,
                 x_m: last.x,
                 altitude_m: last.altitude,
                 alpha_deg: last.alpha.to_degrees(),
-                speed_m_s: last.speed,
+                speed_m_s: last.frame_speed,
             },
             stats,
         }
     }
+}
+
+fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
+    values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+        (lo.min(v), hi.max(v))
+    })
 }

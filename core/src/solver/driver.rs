@@ -193,6 +193,7 @@ where
 
         t = t_stop;
         y = y_stop;
+        sys.accepted(t, &y);
         if let Err(reason) = sys.check(t, &y) {
             return Err(SolveError::Diverged { t, reason });
         }

@@ -60,6 +60,11 @@ pub trait OdeSystem<const N: usize> {
     /// Called at a located `Switch` event, with the sign the event function takes after it.
     fn switch(&mut self, _index: usize, _t: f64, _y: &State<N>, _sign_after: f64) {}
 
+    /// Called after every accepted step, before `check`: a system may move a reference that
+    /// its right-hand side measures from (planar's branch of γ), provided the right-hand side
+    /// does not change where it is continuous.
+    fn accepted(&mut self, _t: f64, _y: &State<N>) {}
+
     /// Checked after every accepted step: an error ends the run as diverged.
     fn check(&self, _t: f64, _y: &State<N>) -> Result<(), String> {
         Ok(())

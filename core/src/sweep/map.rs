@@ -13,7 +13,7 @@ use crate::sim::mode::{FallMode, ModeKind};
 /// U(90°) = −¼ q₀ C_Mα, its value for a < 0; |C_Mα| also covers a > 0, whose barrier is at 0°.
 pub fn predicts_tumbling(inputs: &Inputs) -> bool {
     let body = Body::new(inputs);
-    let q0 = body.q(body.density(0.0, 0.0), inputs.initial.speed_m_s);
+    let q0 = body.q(body.initial_density(), inputs.initial.speed_m_s);
     let cm_alpha = inputs.rocket.moment_slope();
     let alpha0 = inputs.initial.alpha_deg.to_radians();
     let rate0 = inputs.initial.alpha_rate_deg_s.to_radians();

@@ -105,10 +105,10 @@ pub fn cases(
     } else {
         roots
     };
-    // The root only matters to `reduced`: `direct` runs once per value, under the first root.
-    let roots_of = |model: ModelKind| match model {
-        ModelKind::Reduced => roots,
-        ModelKind::Direct => &roots[..1],
+    // The root only matters to a model that has one; the others run once per value, under
+    // the first root.
+    let roots_of = |model: ModelKind| {
+        if model.has_root() { roots } else { &roots[..1] }
     };
     let per_value: usize = models.iter().map(|&m| roots_of(m).len()).sum();
     let count = values.len() * per_value;

@@ -132,7 +132,7 @@ impl Figure for Curves<'_> {
         self.panel(
             &right,
             ("speed", "time t (s)", "V (m/s, free-fall frame)"),
-            |s| (s.t, s.speed),
+            |s| (s.t, s.frame_speed),
             whole,
             false,
         )

@@ -14,7 +14,7 @@ pub fn title(frame: &mut Frame, area: Rect, app: &App, look: Look) {
     let overlay = match app.overlay {
         crate::tui::variant::Overlay::Single => String::new(),
         crate::tui::variant::Overlay::Roots => " · both roots".into(),
-        crate::tui::variant::Overlay::Models => " · both models".into(),
+        crate::tui::variant::Overlay::Models => " · all models".into(),
     };
     let mut spans = vec![
         Span::styled(

@@ -148,14 +148,26 @@ pub fn alpha(frame: &mut Frame, area: Rect, app: &App, look: Look) {
 }
 
 pub fn speed(frame: &mut Frame, area: Rect, app: &App, look: Look) {
-    time_chart(
-        frame,
-        area,
-        app,
-        look,
-        ("V(t), free-fall frame", "V (m/s)"),
-        |s| s.speed,
-    );
+    let title = speed_title(app);
+    time_chart(frame, area, app, look, (&title, "V (m/s)"), |s| {
+        s.frame_speed
+    });
+}
+
+/// V is each model's own speed: the title names its frame, or each frame when the overlaid
+/// models differ.
+fn speed_title(app: &App) -> String {
+    let models: Vec<_> = match &app.shown {
+        Some(shown) => shown.runs.iter().map(|(v, _)| v.model).collect(),
+        None => vec![app.inputs.run.model],
+    };
+    let mut frames: Vec<&str> = Vec::new();
+    for model in models {
+        if !frames.contains(&model.speed_frame()) {
+            frames.push(model.speed_frame());
+        }
+    }
+    format!("V(t), {}", frames.join(" | "))
 }
 
 fn time_chart(

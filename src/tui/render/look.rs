@@ -6,7 +6,7 @@ use ratatui::symbols::Marker;
 use std::borrow::Cow;
 
 /// The colour of each overlaid variant, in the order the overlay lists them.
-const SERIES: [Color; 2] = [Color::Cyan, Color::Magenta];
+const SERIES: [Color; 3] = [Color::Cyan, Color::Magenta, Color::LightGreen];
 
 /// The sweep's curves, one colour per row, from low values to high ones (cycling past
 /// eleven). The selected row is drawn in [`SELECTED`] on top of the others.
