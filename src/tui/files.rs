@@ -69,8 +69,10 @@ mod tests {
         std::fs::write(dir.join("notes.txt"), "").unwrap();
         let choices = preset_choices(&dir);
         std::fs::remove_dir_all(&dir).unwrap();
-        assert_eq!(choices[..2], ["ariane5-frm", "ariane5-om"]);
-        assert_eq!(choices.len(), 3);
-        assert!(choices[2].ends_with("z.toml"));
+        let embedded: Vec<&str> = tumble_core::preset::EMBEDDED.iter().map(|p| p.0).collect();
+        let n = embedded.len();
+        assert_eq!(choices[..n], embedded[..]);
+        assert_eq!(choices.len(), n + 1);
+        assert!(choices[n].ends_with("z.toml"));
     }
 }

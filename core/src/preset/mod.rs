@@ -19,6 +19,14 @@ pub const EMBEDDED: &[(&str, &str)] = &[
         "ariane5-om",
         include_str!("../../../presets/ariane5-om.toml"),
     ),
+    (
+        "ariane5-frm-planar",
+        include_str!("../../../presets/ariane5-frm-planar.toml"),
+    ),
+    (
+        "light-debris-65km",
+        include_str!("../../../presets/light-debris-65km.toml"),
+    ),
 ];
 
 pub const DEFAULT_PRESET: &str = "ariane5-frm";
