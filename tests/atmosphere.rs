@@ -25,13 +25,26 @@ const REFERENCE: [(f64, f64); 16] = [
 fn matches_the_standard_at_its_reference_altitudes() {
     for (z, rho) in REFERENCE {
         let err = (ussa76_density(z) - rho).abs() / rho;
-        let allowed = if z < 86_000.0 { 1e-4 } else { 0.02 };
+        let allowed = if z < 86_000.0 { 1e-4 } else { 1e-3 };
         assert!(
             err <= allowed,
             "{z} m: {} vs {rho} ({err:e})",
             ussa76_density(z)
         );
     }
+}
+
+/// Between the standard's 10-km knots too: log-linear interpolation from 110 and 120 km
+/// alone gives 4.64e-8 at 115 km, 8 % above the standard's 4.29e-8.
+#[test]
+fn matches_the_standard_between_its_knots() {
+    let (z, rho) = (115_000.0, 4.29e-8);
+    let err = (ussa76_density(z) - rho).abs() / rho;
+    assert!(
+        err <= 0.01,
+        "{z} m: {} vs {rho} ({err:e})",
+        ussa76_density(z)
+    );
 }
 
 #[test]

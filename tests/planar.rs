@@ -344,7 +344,16 @@ fn the_planar_presets_land_where_their_descriptions_say() {
         (40.0, 1027.0, 242.0)
     );
     let debris = tumble_core::preset::load("light-debris-65km").unwrap();
-    let landed = *impact(&run(&debris));
+    let result = run(&debris);
+    // It tumbles between two turning points, ~200 s in, then oscillates (not an OM of 787°).
+    let mode = result.summary.mode;
+    assert_eq!(
+        mode.kind,
+        tumble_core::sim::mode::ModeKind::FrmToOm,
+        "{mode:?}"
+    );
+    assert!(mode.amplitude_deg.unwrap() < 90.0, "{mode:?}");
+    let landed = *impact(&result);
     assert_eq!(
         (landed.t.round(), landed.world_speed().round()),
         (350.0, 159.0)

@@ -31,34 +31,10 @@ const LAYERS: [(f64, f64); 7] = [
     (71_000.0, -0.0020),
 ];
 
-/// Density from 86 km to 1000 km, geometric altitude (km) and kg/m³, from the 1976 standard's
-/// Table I; interpolated linearly in ln ρ.
-const UPPER_TABLE: [(f64, f64); 24] = [
-    (86.0, 6.958e-6),
-    (90.0, 3.416e-6),
-    (95.0, 1.393e-6),
-    (100.0, 5.604e-7),
-    (110.0, 9.708e-8),
-    (120.0, 2.222e-8),
-    (130.0, 8.152e-9),
-    (140.0, 3.831e-9),
-    (150.0, 2.076e-9),
-    (160.0, 1.233e-9),
-    (170.0, 7.815e-10),
-    (180.0, 5.194e-10),
-    (190.0, 3.581e-10),
-    (200.0, 2.541e-10),
-    (250.0, 6.073e-11),
-    (300.0, 1.916e-11),
-    (400.0, 2.803e-12),
-    (450.0, 1.184e-12),
-    (500.0, 5.215e-13),
-    (600.0, 1.137e-13),
-    (700.0, 3.070e-14),
-    (800.0, 1.136e-14),
-    (900.0, 5.759e-15),
-    (1000.0, 3.561e-15),
-];
+/// Density from 86 km to 1000 km: the 1976 standard's published values at its knots, and its
+/// own equations' shape between them, sampled every 0.5 km below 150 km so that linear
+/// interpolation in ln ρ stays within 0.1 % (see `tools/ussa76_upper.py`, which regenerates it).
+use super::ussa76_upper::UPPER_TABLE;
 
 /// Temperature and pressure at the base of each layer, computed once from the lapse rates.
 #[derive(Debug, Clone, Copy)]

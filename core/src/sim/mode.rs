@@ -79,7 +79,7 @@ pub fn analyse(samples: &[Sample], turning: &[usize]) -> FallMode {
             mode.alpha_rate_max_rad_s = Some(hi);
         }
     };
-    let (Some(&i1), Some(&i_n)) = (turning.first(), turning.last()) else {
+    let Some(&i_n) = turning.last() else {
         if (last.alpha - first.alpha).abs() >= PI {
             mode.kind = ModeKind::FullRevolution;
             rate_range(samples, &mut mode);
@@ -87,7 +87,6 @@ pub fn analyse(samples: &[Sample], turning: &[usize]) -> FallMode {
         return mode;
     };
     let n = turning.len();
-    let head = (samples[i1].alpha - first.alpha).abs();
     let tail = (last.alpha - samples[i_n].alpha).abs();
 
     if tail >= PI {
@@ -96,17 +95,29 @@ pub fn analyse(samples: &[Sample], turning: &[usize]) -> FallMode {
         rate_range(&samples[i_n..], &mut mode);
         return mode;
     }
-    if n < 2 {
+    // Rule 3: the last stretch between turning points (t₀ = 0 included) that swept half a
+    // turn or more ends the tumble; the body oscillates only after it.
+    let at = |k: usize| {
+        if k == 0 {
+            first.alpha
+        } else {
+            samples[turning[k - 1]].alpha
+        }
+    };
+    let tumbled_until = (1..=n).rev().find(|&k| (at(k) - at(k - 1)).abs() >= PI);
+    let j = tumbled_until.unwrap_or(1);
+    if n < j + 1 {
         return mode;
     }
-    mode.kind = if head >= PI {
-        mode.transition_time_s = Some(samples[i1].t);
+    let i_j = turning[j - 1];
+    mode.kind = if tumbled_until.is_some() {
+        mode.transition_time_s = Some(samples[i_j].t);
         ModeKind::FrmToOm
     } else {
         ModeKind::Oscillatory
     };
-    let oscillating = &samples[i1..=i_n];
-    mode.period_s = Some(2.0 * (samples[i_n].t - samples[i1].t) / (n - 1) as f64);
+    let oscillating = &samples[i_j..=i_n];
+    mode.period_s = Some(2.0 * (samples[i_n].t - samples[i_j].t) / (n - j) as f64);
     if let Some((lo, hi)) = range(oscillating, |s| s.alpha) {
         mode.centre_deg = Some(wrap_deg((0.5 * (lo + hi)).to_degrees()));
         mode.amplitude_deg = Some((0.5 * (hi - lo)).to_degrees());
@@ -207,6 +218,68 @@ mod tests {
         let m = analyse(&s, &turning_points(&s));
         assert_eq!(m.kind, ModeKind::OmToFrm);
         assert_eq!(m.alpha_rate_max_rad_s, Some(0.05));
+    }
+
+    /// A tumble between two turning points (light debris from high altitude) ends the
+    /// tumbling part there: FRM→OM from that turning point, not an OM of hundreds of degrees.
+    #[test]
+    fn a_tumble_between_two_turning_points_is_frm_to_om() {
+        let w = 2.0 * PI / 20.0;
+        // Oscillates 0.2 rad for 30 s, turns 2π over 40 s, oscillates again.
+        // A phase keeps the turning points off the sampling grid.
+        let phase = 0.3;
+        let a1 = move |t: f64| 0.2 * (w * t + phase).sin();
+        let alpha = move |t: f64| {
+            if t < 30.0 {
+                a1(t)
+            } else if t < 70.0 {
+                let u = (t - 30.0) / 40.0;
+                a1(30.0) + 2.0 * PI * (u * u * (3.0 - 2.0 * u))
+            } else {
+                a1(30.0) + 2.0 * PI + a1(t - 70.0) - a1(0.0)
+            }
+        };
+        let rate = |t: f64| {
+            let h = 1e-4;
+            (alpha(t + h) - alpha(t - h)) / (2.0 * h)
+        };
+        let s = series(alpha, rate, 200.0);
+        let turning = turning_points(&s);
+        let m = analyse(&s, &turning);
+        assert_eq!(m.kind, ModeKind::FrmToOm, "{m:?}");
+        let t_j = m.transition_time_s.unwrap();
+        assert!(
+            t_j > 70.0 && t_j < 80.0,
+            "changes at the first turning point after the tumble: {t_j}"
+        );
+        assert!(m.amplitude_deg.unwrap() < 12.0, "{m:?}");
+        assert!((m.period_s.unwrap() - 20.0).abs() < 0.5, "{m:?}");
+    }
+
+    /// Rule 3 with fewer than two turning points after the tumble: undetermined.
+    #[test]
+    fn a_tumble_with_one_turning_point_after_it_is_undetermined() {
+        let w = 2.0 * PI / 20.0;
+        let a1 = move |t: f64| 0.2 * (w * t + 0.3).sin();
+        // Oscillates, tumbles from 30 s to 70 s, then turns back once by 0.1 rad and rests.
+        let alpha = move |t: f64| {
+            if t < 30.0 {
+                a1(t)
+            } else if t < 70.0 {
+                let u = (t - 30.0) / 40.0;
+                a1(30.0) + 2.0 * PI * (u * u * (3.0 - 2.0 * u))
+            } else {
+                let u = ((t - 70.0) / 20.33).min(1.0);
+                a1(30.0) + 2.0 * PI + 0.1 * (u * PI).sin()
+            }
+        };
+        let rate = |t: f64| {
+            let h = 1e-4;
+            (alpha(t + h) - alpha(t - h)) / (2.0 * h)
+        };
+        let s = series(alpha, rate, 120.3);
+        let m = analyse(&s, &turning_points(&s));
+        assert_eq!(m.kind, ModeKind::Undetermined, "{m:?}");
     }
 
     #[test]
