@@ -301,7 +301,7 @@ fn the_initial_rate_is_that_of_alpha() {
     ];
     let body = Body::new(&inputs);
     let sys = tumble_core::model::planar::Planar::new(
-        body,
+        body.clone(),
         tumble_core::model::Wind::new(&inputs.wind),
         true,
         initial,

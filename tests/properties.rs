@@ -39,7 +39,11 @@ fn choices() -> impl Strategy<Value = (ModelKind, Root, SolverKind, AeroKind, At
         prop::sample::select(ModelKind::ALL.to_vec()),
         prop::sample::select(vec![Root::Plus, Root::Minus]),
         prop::sample::select(vec![SolverKind::Dopri5, SolverKind::Rosenbrock23]),
-        prop::sample::select(vec![AeroKind::FullCircle, AeroKind::SmallAngle]),
+        prop::sample::select(vec![
+            AeroKind::FullCircle,
+            AeroKind::SmallAngle,
+            AeroKind::Table,
+        ]),
         prop::sample::select(vec![AtmosphereKind::Ussa76, AtmosphereKind::Constant]),
     )
 }
@@ -162,6 +166,11 @@ fn valid_inputs() -> impl Strategy<Value = Inputs> {
         }
         if model.has_damping() {
             inputs.rocket.pitch_damping = damping;
+        }
+        if inputs.aero.model == AeroKind::Table {
+            inputs.aero.table = "presets/tables/full-circle-1deg.csv".into();
+            tumble_core::preset::attach_table(&mut inputs, std::path::Path::new("."))
+                .expect("the shipped table loads");
         }
         inputs
     })

@@ -1,8 +1,10 @@
 //! Aerodynamic coefficients as functions of the angle of attack (docs/model.md, "Aerodynamic coefficients").
 
+use super::table::Table;
 use crate::solver::sign;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
+use std::sync::Arc;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "kebab-case")]
@@ -12,6 +14,8 @@ pub enum AeroKind {
     FullCircle,
     /// Linear lift and moment, friction drag only: for validation against docs/model.md, "Small-angle analysis".
     SmallAngle,
+    /// A user table (`aero.table`), interpolated periodically (docs/model.md, "Coefficient tables").
+    Table,
 }
 
 /// Lift, moment and drag coefficients at one angle of attack.
@@ -22,9 +26,11 @@ pub struct Coefficients {
     pub drag: f64,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Aero {
     pub kind: AeroKind,
+    /// The data of `AeroKind::Table`; its slopes at 0 are then `lift_slope`, `moment_slope`.
+    pub table: Option<Arc<Table>>,
     /// C_Lα, 1/rad.
     pub lift_slope: f64,
     /// C_Mα = a·C_Lα/l, 1/rad.
@@ -44,6 +50,20 @@ impl Aero {
                 self.full_circle(s, c, s.abs())
             }
             AeroKind::SmallAngle => self.small_angle(alpha),
+            AeroKind::Table => self.tabulated(alpha),
+        }
+    }
+
+    #[inline]
+    fn tabulated(&self, alpha: f64) -> Coefficients {
+        match &self.table {
+            Some(t) => t.at(alpha),
+            // Validation refuses a table model without its data; no force rather than a panic.
+            None => Coefficients {
+                lift: 0.0,
+                moment: 0.0,
+                drag: 0.0,
+            },
         }
     }
 
@@ -58,6 +78,8 @@ impl Aero {
                 self.full_circle(s, c, sin_sign * s)
             }
             AeroKind::SmallAngle => self.small_angle(alpha),
+            // The interpolant is smooth between its knots: no branch to follow.
+            AeroKind::Table => self.tabulated(alpha),
         }
     }
 
@@ -84,7 +106,8 @@ impl Aero {
         }
     }
 
-    /// C_M / C_Mα: its zeros are those of C_M whatever C_Mα is.
+    /// C_M / C_Mα for the formulas, C_M itself for a table: its zeros are those of C_M,
+    /// and `shape_sign()` · its sign is the sign of C_M.
     #[inline]
     pub fn moment_shape(&self, alpha: f64) -> f64 {
         match self.kind {
@@ -93,6 +116,15 @@ impl Aero {
                 s * c
             }
             AeroKind::SmallAngle => alpha,
+            AeroKind::Table => self.tabulated(alpha).moment,
+        }
+    }
+
+    /// sign(C_M) / sign(`moment_shape`).
+    pub fn shape_sign(&self) -> f64 {
+        match self.kind {
+            AeroKind::Table => 1.0,
+            _ => sign(self.moment_slope),
         }
     }
 
@@ -101,6 +133,10 @@ impl Aero {
         match self.kind {
             AeroKind::FullCircle => self.moment_slope * (2.0 * alpha).cos(),
             AeroKind::SmallAngle => self.moment_slope,
+            AeroKind::Table => self
+                .table
+                .as_ref()
+                .map_or(0.0, |t| t.moment_derivative(alpha)),
         }
     }
 }

@@ -6,7 +6,7 @@ use super::atmosphere::{Atmosphere, AtmosphereKind};
 use super::free_fall::FreeFall;
 use super::inputs::Inputs;
 
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Body {
     pub mass: f64,
     pub area: f64,
@@ -23,6 +23,11 @@ pub struct Body {
 impl Body {
     pub fn new(inputs: &Inputs) -> Self {
         let r = &inputs.rocket;
+        // A table brings its own slopes at α = 0 (the small-angle analysis uses them).
+        let slopes = match (&inputs.aero.model, &inputs.aero.table_data) {
+            (super::aero::AeroKind::Table, Some(t)) => t.slopes_at_zero(),
+            _ => (r.lift_slope_per_rad, r.moment_slope()),
+        };
         Self {
             mass: r.mass_kg,
             area: r.area_m2(),
@@ -31,8 +36,9 @@ impl Body {
             pitch_damping: r.pitch_damping,
             aero: Aero {
                 kind: inputs.aero.model,
-                lift_slope: r.lift_slope_per_rad,
-                moment_slope: r.moment_slope(),
+                table: inputs.aero.table_data.clone(),
+                lift_slope: slopes.0,
+                moment_slope: slopes.1,
                 friction_drag: r.friction_drag,
                 induced_drag_factor: r.induced_drag_factor,
             },

@@ -159,6 +159,13 @@ pub struct RunSettings {
 #[serde(deny_unknown_fields, default)]
 pub struct AeroSettings {
     pub model: AeroKind,
+    /// The CSV of `model = "table"`, relative to the preset file (or, from `--set`, to the
+    /// working folder).
+    #[serde(skip_serializing_if = "String::is_empty")]
+    pub table: String,
+    /// The loaded table; `preset::load` and `--set aero.table` fill it in.
+    #[serde(skip)]
+    pub table_data: Option<std::sync::Arc<super::table::Table>>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -9,6 +9,7 @@ pub mod free_fall;
 pub mod inputs;
 pub mod planar;
 pub mod reduced;
+pub mod table;
 mod ussa76_upper;
 pub mod valid;
 pub mod wind;

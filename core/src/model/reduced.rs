@@ -41,10 +41,10 @@ impl Reduced {
     pub fn new(body: Body, root: Root, stop_at_ground: bool, initial: [f64; 4]) -> Self {
         let [alpha, alpha_rate, speed, _] = initial;
         let q0 = body.q(body.initial_density(), speed);
-        let aero = body.aero;
+        let aero = &body.aero;
         let shape = aero.moment_shape(alpha);
         let moment_sign = if shape != 0.0 {
-            sign(aero.moment_slope * shape)
+            aero.shape_sign() * sign(shape)
         } else {
             sign(aero.moment_derivative(alpha) * alpha_rate)
         };
@@ -114,7 +114,7 @@ impl OdeSystem<6> for Reduced {
 
     fn switch(&mut self, index: usize, _t: f64, y: &State6, sign_after: f64) {
         if self.events.kind(index) == Some(EventKind::MomentZero) {
-            self.moment_sign = sign(self.body.aero.moment_slope) * sign_after;
+            self.moment_sign = self.body.aero.shape_sign() * sign_after;
             self.sin_sign = sin_sign_after_moment_zero(FreeFall::alpha(y), self.sin_sign);
         }
     }

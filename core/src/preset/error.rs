@@ -26,7 +26,9 @@ pub enum InputError {
         line: usize,
         message: String,
     },
-    #[error("cannot read preset {path}: {reason}")]
+    #[error("{key}: {message}")]
+    Table { key: String, message: String },
+    #[error("cannot read {path}: {reason}")]
     Unreadable { path: String, reason: String },
     #[error("no preset named `{name}` (embedded: {available}; or give a path to a .toml file)")]
     UnknownPreset { name: String, available: String },

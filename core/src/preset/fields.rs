@@ -179,7 +179,8 @@ fields! {
     "run.rtol" => run.rtol: Number(Rule::Between { min: 1e-13, max: 0.1 }, Step::Times(10.0)), Run, "", "relative tolerance";
     "run.atol" => run.atol: Number(Rule::Between { min: 1e-20, max: 1.0 }, Step::Times(10.0)), Run, "", "absolute tolerance";
     "run.stop_at_ground" => run.stop_at_ground: Flag, Run, "", "stop at ground";
-    "aero.model" => aero.model: Choice(&["full-circle", "small-angle"]), Run, "", "coefficients";
+    "aero.model" => aero.model: Choice(&["full-circle", "small-angle", "table"]), Run, "", "coefficients";
+    "aero.table" => aero.table: Text, Run, "", "coefficient table";
     "atmosphere.model" => atmosphere.model: Choice(&["ussa76", "constant"]), Run, "", "atmosphere";
     "atmosphere.density_kg_m3" => atmosphere.density_kg_m3: Number(Rule::Positive { max: 1e4 }, Step::Add(0.05)), Run, "kg/m³", "constant density";
     "wind.speed_m_s" => wind.speed_m_s: Number(Rule::Between { min: -1e4, max: 1e4 }, Step::Add(1.0)), Wind, "m/s", "wind W";
@@ -375,6 +376,14 @@ pub fn validate(inputs: &Inputs) -> Result<Valid<'_>, InputError> {
         check_profile(rows)?;
     }
     check_model_takes(inputs)?;
+    if inputs.aero.model == crate::model::aero::AeroKind::Table && inputs.aero.table_data.is_none()
+    {
+        return Err(InputError::OutOfRange {
+            key: "aero.table".into(),
+            value: format!("\"{}\"", inputs.aero.table),
+            rule: "must name a readable CSV of alpha_deg and cl, cd, cm (or cn, ca, cm) when aero.model = table".into(),
+        });
+    }
     let run = &inputs.run;
     let samples = run.duration_s / run.output_step_s;
     if samples > MAX_SAMPLES {

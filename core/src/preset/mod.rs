@@ -7,6 +7,7 @@ pub use error::InputError;
 pub use fields::{FIELDS, Field, validate};
 
 use crate::model::Inputs;
+use crate::model::table::Table;
 use std::path::Path;
 
 /// The shipped presets, compiled in so they work from any folder.
@@ -31,9 +32,15 @@ pub const EMBEDDED: &[(&str, &str)] = &[
 
 pub const DEFAULT_PRESET: &str = "ariane5-frm";
 
-/// Parses and validates a preset; `source_name` names it in error messages.
+/// Parses and validates a preset; `source_name` names it in error messages. A coefficient
+/// table is read relative to the working folder.
 pub fn parse(text: &str, source_name: &str) -> Result<Inputs, InputError> {
-    let inputs: Inputs = toml::from_str(text).map_err(|e| {
+    parse_in(text, source_name, Path::new("."))
+}
+
+/// [`parse`], with a coefficient table read relative to `dir` (the preset file's folder).
+pub fn parse_in(text: &str, source_name: &str, dir: &Path) -> Result<Inputs, InputError> {
+    let mut inputs: Inputs = toml::from_str(text).map_err(|e| {
         let line = e.span().map_or(1, |s| line_of(text, s.start));
         let source = text
             .lines()
@@ -46,8 +53,31 @@ pub fn parse(text: &str, source_name: &str) -> Result<Inputs, InputError> {
             message: format!("{} (in `{source}`)", e.message().trim_end()),
         }
     })?;
+    attach_table(&mut inputs, dir)?;
     validate(&inputs)?;
     Ok(inputs)
+}
+
+/// Reads `aero.table` (relative to `dir`) into the inputs when the model uses it; a bad file
+/// is refused with its file, line and rule.
+pub fn attach_table(inputs: &mut Inputs, dir: &Path) -> Result<(), InputError> {
+    let aero = &mut inputs.aero;
+    if aero.model != crate::model::aero::AeroKind::Table || aero.table.is_empty() {
+        aero.table_data = None;
+        return Ok(());
+    }
+    let path = dir.join(&aero.table);
+    let shown = path.display().to_string();
+    let text = std::fs::read_to_string(&path).map_err(|e| InputError::Unreadable {
+        path: shown.clone(),
+        reason: e.to_string(),
+    })?;
+    let table = Table::parse(&text, &shown).map_err(|e| InputError::Table {
+        key: "aero.table".into(),
+        message: e.to_string(),
+    })?;
+    aero.table_data = Some(std::sync::Arc::new(table));
+    Ok(())
 }
 
 fn line_of(text: &str, offset: usize) -> usize {
@@ -69,7 +99,8 @@ pub fn load(name_or_path: &str) -> Result<Inputs, InputError> {
             path: name_or_path.to_string(),
             reason: e.to_string(),
         })?;
-        return parse(&text, name_or_path);
+        let dir = path.parent().unwrap_or(Path::new("."));
+        return parse_in(&text, name_or_path, dir);
     }
     Err(InputError::UnknownPreset {
         name: name_or_path.to_string(),
@@ -90,6 +121,11 @@ pub fn apply_overrides(inputs: &mut Inputs, assignments: &[String]) -> Result<()
             .split_once('=')
             .ok_or_else(|| InputError::BadAssignment { arg: arg.clone() })?;
         fields::set(&mut next, key.trim(), value)?;
+    }
+    // A table named on the command line is read relative to the working folder.
+    let (was, now) = (&inputs.aero, &next.aero);
+    if (was.table.as_str(), was.model) != (now.table.as_str(), now.model) {
+        attach_table(&mut next, Path::new("."))?;
     }
     validate(&next)?;
     *inputs = next;
