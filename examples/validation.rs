@@ -36,7 +36,7 @@ fn derived_quantities() {
     let inputs = preset_with("ariane5-frm", &[]);
     let r = &inputs.rocket;
     let body = Body::new(&inputs);
-    let rho = body.density(0.0, 0.0);
+    let rho = body.initial_density();
     let q0 = body.q(rho, inputs.initial.speed_m_s);
     let cylinder = r.mass_kg * (r.radius_m.powi(2) / 4.0 + r.height_m.powi(2) / 12.0);
     let a = run(&inputs).summary.analytic;
@@ -136,7 +136,7 @@ fn closed_forms() {
         for s in &result.samples {
             let exact = a0 * (omega * s.t).cos() + r0 / omega * (omega * s.t).sin();
             da = da.max((s.alpha - exact).abs() / amplitude);
-            dv = dv.max((s.speed / inputs.initial.speed_m_s - 1.0).abs());
+            dv = dv.max((s.frame_speed / inputs.initial.speed_m_s - 1.0).abs());
         }
         let period = result.summary.mode.period_s.unwrap();
         println!(
@@ -310,7 +310,7 @@ fn formulations() {
     let worst = [
         (r.alpha, d.alpha),
         (r.alpha_rate, d.alpha_rate),
-        (r.speed, d.speed),
+        (r.frame_speed, d.frame_speed),
         (r.x, d.x),
         (r.altitude, d.altitude),
     ]
@@ -334,9 +334,11 @@ fn formulations() {
         let (mut checked, mut wrong) = (0, 0);
         for w in s.windows(2) {
             let (m0, m1) = (-(2.0 * w[0].alpha).sin(), -(2.0 * w[1].alpha).sin());
-            if m0 * m1 > 0.0 && (w[1].speed - w[0].speed).abs() > 1e-9 * w[0].speed {
+            if m0 * m1 > 0.0
+                && (w[1].frame_speed - w[0].frame_speed).abs() > 1e-9 * w[0].frame_speed
+            {
                 checked += 1;
-                if (w[1].speed - w[0].speed).signum() != sign * m0.signum() {
+                if (w[1].frame_speed - w[0].frame_speed).signum() != sign * m0.signum() {
                     wrong += 1;
                 }
             }

@@ -137,7 +137,7 @@ pub fn ariane_map(xs: &str, ys: &str) -> Grid {
 /// ω₀ = √(q₀|C_Mα|), rad/s: the pendulum picture's separatrix is |α̇₀| = ω₀|cos α₀| for a < 0.
 pub fn pendulum_rate(inputs: &Inputs) -> f64 {
     let body = Body::new(inputs);
-    let q0 = body.q(body.density(0.0, 0.0), inputs.initial.speed_m_s);
+    let q0 = body.q(body.initial_density(), inputs.initial.speed_m_s);
     (q0 * inputs.rocket.moment_slope().abs()).sqrt()
 }
 
