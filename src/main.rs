@@ -3,6 +3,7 @@
 
 use clap::Parser;
 use clap::error::ErrorKind;
+use std::io::Write;
 use std::process::ExitCode;
 use tumble::cli::{self, Args, Command, TuiArgs};
 use tumble::tui;
@@ -11,7 +12,11 @@ fn main() -> ExitCode {
     let args = match Args::try_parse() {
         Ok(args) => args,
         Err(e) if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion) => {
-            e.exit()
+            // Help goes to stdout; when that fails (a full disk, a closed pipe) say so.
+            return match e.print() {
+                Ok(()) => ExitCode::SUCCESS,
+                Err(why) => fail(&format!("cannot write standard output: {why}"), 1),
+            };
         }
         Err(e) => {
             // One line, like every other error: clap's first paragraph, which names the flag,
@@ -19,27 +24,30 @@ fn main() -> ExitCode {
             let text = e.to_string();
             let first = text.split("\n\n").next().unwrap_or_default();
             let line = first.lines().map(str::trim).collect::<Vec<_>>().join(" ");
-            eprintln!(
-                "tumble: {} (see tumble --help)",
-                line.trim_start_matches("error: ")
-            );
-            return ExitCode::from(2);
+            let line = format!("{} (see tumble --help)", line.trim_start_matches("error: "));
+            return fail(&line, 2);
         }
     };
     let outcome = match args.command {
         None => explore(TuiArgs::default()),
         Some(Command::Tui(a)) => explore(a),
         Some(Command::Headless(command)) => {
+            cli::interrupt::install();
             cli::dispatch(command).map_err(|e| (e.to_string(), e.exit_code()))
         }
     };
     match outcome {
         Ok(()) => ExitCode::SUCCESS,
-        Err((message, code)) => {
-            eprintln!("tumble: {message}");
-            ExitCode::from(code)
-        }
+        Err((message, code)) => fail(&message, code),
     }
+}
+
+/// Prints `message` as one line on stderr, if stderr takes it, and exits with `code`: a
+/// stderr that cannot be written changes nothing about why the command failed.
+fn fail(message: &str, code: u8) -> ExitCode {
+    let line = tumble_core::report::one_line(message);
+    let _ = writeln!(std::io::stderr(), "tumble: {line}");
+    ExitCode::from(code)
 }
 
 fn explore(args: TuiArgs) -> Result<(), (String, u8)> {

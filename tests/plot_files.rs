@@ -106,17 +106,19 @@ fn map_plots_cells_and_the_predicted_boundary() {
 }
 
 #[test]
-fn an_unwritable_plot_is_a_one_line_error_with_exit_1() {
+fn a_plot_into_a_missing_folder_is_refused_with_exit_2_before_the_run() {
     let dir = scratch("missing-dir");
     let out = Command::new(env!("CARGO_BIN_EXE_tumble"))
         .args(["run", "--plot"])
         .arg(dir.join("run.png"))
         .output()
         .unwrap();
-    assert_eq!(out.status.code(), Some(1));
+    assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(
-        err.starts_with("tumble: cannot write") && err.lines().count() == 1,
+        err.starts_with("tumble: cannot write")
+            && err.contains("does not exist")
+            && err.lines().count() == 1,
         "{err}"
     );
 }

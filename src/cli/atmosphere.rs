@@ -110,5 +110,5 @@ pub fn print(args: AtmosphereArgs) -> Result<(), CliError> {
             s
         }
     };
-    emit(&text, None)
+    emit(&text, None, false)
 }

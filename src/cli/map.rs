@@ -2,7 +2,7 @@
 //! pendulum picture's predicted boundary drawn in, or the grid as JSON or CSV.
 
 use super::sweep::{progress, sweep_error};
-use super::{CliError, Format, Shared, emit, plot};
+use super::{CliError, Format, Shared, plot};
 use serde::Serialize;
 use std::fmt::Write;
 use std::path::PathBuf;
@@ -70,6 +70,8 @@ pub fn run(args: MapArgs) -> Result<(), CliError> {
     if let Some(path) = &args.plot {
         plot::check_path(path)?;
     }
+    let outputs = args.shared.outputs(args.plot.as_deref());
+    outputs.check(&args.preset)?;
     let bar = progress(xs.len() * ys.len());
     let control = Control {
         cancel: &AtomicBool::new(false),
@@ -84,7 +86,7 @@ pub fn run(args: MapArgs) -> Result<(), CliError> {
         Format::Json => json(&JsonGrid::new(&grid)),
         Format::Csv => csv(&grid),
     };
-    emit(&text, args.shared.out.as_deref())?;
+    outputs.emit(&text)?;
     if let Some(path) = &args.plot {
         let desc = |f: &Field| format!("{} ({}, {})", f.label, f.key, f.unit);
         plot::save(
@@ -95,6 +97,7 @@ pub fn run(args: MapArgs) -> Result<(), CliError> {
                 y_desc: desc(yf),
                 grid: &grid,
             },
+            outputs.force,
         )?;
     }
     let failed = grid.cells.iter().filter(|c| c.mode.is_err()).count();

@@ -2,7 +2,9 @@
 //! is `docs/cli.md`.
 
 mod atmosphere;
+pub mod interrupt;
 mod map;
+mod output;
 mod plot;
 mod presets;
 pub mod run;
@@ -86,9 +88,27 @@ pub struct Shared {
     pub set: Vec<String>,
     #[arg(long, value_enum, default_value = "table")]
     pub format: Format,
-    /// Write to this file instead of stdout (replaced whole, never half-written).
+    /// Write to this file instead of stdout (replaced whole, never half-written; a symlink is
+    /// followed, a device or FIFO written directly).
     #[arg(long, value_name = "FILE")]
     pub out: Option<PathBuf>,
+    /// Replace a read-only --out or --plot file instead of refusing it.
+    #[arg(long)]
+    pub force: bool,
+    /// Start a sweep or map even when its estimated work is above the bound.
+    #[arg(long)]
+    pub yes: bool,
+}
+
+impl Shared {
+    /// The files this command writes: `--out`, and `plot` when the command draws one.
+    pub fn outputs<'a>(&'a self, plot: Option<&'a std::path::Path>) -> Outputs<'a> {
+        Outputs {
+            out: self.out.as_deref(),
+            plot,
+            force: self.force,
+        }
+    }
 }
 
 /// Why a command failed, and so its exit code: 2 for bad input, 1 for a failed run.
@@ -103,15 +123,16 @@ pub enum CliError {
     /// Some runs of a sweep or map failed; the output still holds every row.
     #[error("{0}")]
     Failed(String),
-    #[error("cannot write {path}: {reason}")]
-    Write { path: String, reason: String },
+    #[error("cannot write {0}{hint}", hint = force_hint(.0))]
+    File(tumble_core::report::WriteError),
 }
 
 impl CliError {
     pub fn exit_code(&self) -> u8 {
         match self {
             CliError::Input(_) | CliError::Usage(_) | CliError::Sim(RunError::Input(_)) => 2,
-            CliError::Sim(RunError::Solve(_)) | CliError::Failed(_) | CliError::Write { .. } => 1,
+            CliError::File(e) if e.is_refusal() => 2,
+            CliError::Sim(RunError::Solve(_)) | CliError::Failed(_) | CliError::File(_) => 1,
         }
     }
 }
@@ -127,25 +148,11 @@ pub fn dispatch(command: Headless) -> Result<(), CliError> {
     }
 }
 
-/// Prints `text` to stdout, or writes it to `out` whole (never a half-written file).
-pub fn emit(text: &str, out: Option<&std::path::Path>) -> Result<(), CliError> {
-    match out {
-        None => {
-            use std::io::Write;
-            match std::io::stdout().lock().write_all(text.as_bytes()) {
-                // A closed pipe (`| head`) is the reader's choice, not an error.
-                Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(CliError::Write {
-                    path: "standard output".into(),
-                    reason: e.to_string(),
-                }),
-                _ => Ok(()),
-            }
-        }
-        Some(path) => {
-            tumble_core::report::write_atomically(path, text).map_err(|e| CliError::Write {
-                path: path.display().to_string(),
-                reason: e.to_string(),
-            })
-        }
+fn force_hint(e: &tumble_core::report::WriteError) -> &'static str {
+    match e {
+        tumble_core::report::WriteError::ReadOnly { .. } => " (--force replaces it)",
+        _ => "",
     }
 }
+
+pub use output::{Outputs, emit, emit_bytes};

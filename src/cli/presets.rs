@@ -9,5 +9,5 @@ pub fn list() -> Result<(), CliError> {
         let description = parse(text, name).map(|p| p.description).unwrap_or_default();
         out.push_str(&format!("{name:<14}{description}\n"));
     }
-    emit(&out, None)
+    emit(&out, None, false)
 }

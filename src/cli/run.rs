@@ -1,6 +1,6 @@
 //! `tumble run`: one run, printed as a summary table, a JSON object or the CSV time series.
 
-use super::{CliError, Format, Shared, emit};
+use super::{CliError, Format, Shared};
 use std::path::PathBuf;
 use std::sync::atomic::AtomicBool;
 use tumble_core::preset;
@@ -30,15 +30,21 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
     if let Some(path) = &args.plot {
         super::plot::check_path(path)?;
     }
+    let outputs = args.shared.outputs(args.plot.as_deref());
+    outputs.check(&args.preset)?;
     let result = tumble_core::run(&inputs, &AtomicBool::new(false))?;
     let text = match args.shared.format {
         Format::Table => report::summary_table(&inputs, &result.summary),
         Format::Json => report::json(&result.summary),
         Format::Csv => report::time_series_csv(&result.samples),
     };
-    emit(&text, args.shared.out.as_deref())?;
+    outputs.emit(&text)?;
     match &args.plot {
-        Some(path) => super::plot::save(path, &super::plot::Curves::single(&inputs, &result)),
+        Some(path) => super::plot::save(
+            path,
+            &super::plot::Curves::single(&inputs, &result),
+            outputs.force,
+        ),
         None => Ok(()),
     }
 }

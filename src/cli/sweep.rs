@@ -1,7 +1,7 @@
 //! `tumble sweep`: one input over a list or a range of values, for one or more roots and
 //! formulations, on all cores; printed as a table, JSON or CSV in the order of the values.
 
-use super::{CliError, Format, Shared, emit, plot, sweep_rows};
+use super::{CliError, Format, Shared, plot, sweep_rows};
 use indicatif::{ProgressBar, ProgressStyle};
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -103,6 +103,8 @@ pub fn run(args: SweepArgs) -> Result<(), CliError> {
     if let Some(path) = &args.plot {
         plot::check_path(path)?;
     }
+    let outputs = args.shared.outputs(args.plot.as_deref());
+    outputs.check(&args.preset)?;
     let cases = sweep::cases(&base, field.key, &values, &models, &roots)
         .map_err(|e| sweep_error("--param", e))?;
     if args.plot.is_some() && cases.len() > plot::MAX_CURVES {
@@ -136,9 +138,9 @@ pub fn run(args: SweepArgs) -> Result<(), CliError> {
         Format::Json => rows.json(),
         Format::Csv => rows.csv(),
     };
-    emit(&text, args.shared.out.as_deref())?;
+    outputs.emit(&text)?;
     if let Some(path) = &args.plot {
-        plot::save(path, &rows.figure())?;
+        plot::save(path, &rows.figure(), outputs.force)?;
     }
     rows.failure()
 }

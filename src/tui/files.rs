@@ -43,8 +43,8 @@ pub fn write(path: &Path, contents: &str) -> Result<(), String> {
         std::fs::create_dir_all(parent)
             .map_err(|e| format!("cannot create {}: {e}", parent.display()))?;
     }
-    tumble_core::report::write_atomically(path, contents)
-        .map_err(|e| format!("cannot write {}: {e}", path.display()))
+    tumble_core::report::write_atomically(path, contents, false)
+        .map_err(|e| format!("cannot write {e}"))
 }
 
 #[cfg(test)]

@@ -1,38 +1,275 @@
-//! Files written whole or not at all: a temporary file beside the target, then a rename.
+//! Files written whole or not at all. A regular file (or a new one) is written to a temporary
+//! file beside it, made with an unpredictable name and exclusive creation, given the old
+//! file's permissions, synced and renamed over it; on any failure the temporary file is
+//! removed and the old file is untouched. A symlink is followed to the file it names. A
+//! character device or a FIFO (`/dev/null`, `/dev/stdout`, a pipe) is written directly, never
+//! replaced.
 
+use std::fs::{self, File, Permissions};
 use std::io::Write;
-use std::path::Path;
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
 
-/// Writes `contents` to `path` through a temporary file in the same folder and a rename, so
-/// an existing file is replaced whole or not at all.
-pub fn write_atomically(path: &Path, contents: &str) -> std::io::Result<()> {
-    replace_file(path, |tmp| {
-        let mut file = std::fs::File::create(tmp)?;
-        file.write_all(contents.as_bytes())?;
-        file.sync_all()
+/// Why a file cannot be written. Refusals ([`WriteError::is_refusal`]) are found before any
+/// byte is written, by [`check`] as well as by [`write_atomically`].
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum WriteError {
+    #[error("{path}: the file is read-only, so it was kept")]
+    ReadOnly { path: String },
+    #[error("{path}: the folder {folder} does not exist")]
+    NoFolder { path: String, folder: String },
+    #[error("{path}: {what}, not a file")]
+    NotAFile { path: String, what: &'static str },
+    #[error("{path}: cannot create a file in {folder}: {reason}")]
+    Folder {
+        path: String,
+        folder: String,
+        reason: String,
+    },
+    #[error("{path}: {reason}")]
+    Io { path: String, reason: String },
+}
+
+impl WriteError {
+    /// Whether the path itself is unusable (bad input), rather than the write failing.
+    pub fn is_refusal(&self) -> bool {
+        !matches!(self, WriteError::Io { .. })
+    }
+}
+
+/// Where the bytes go once symlinks are followed.
+enum Target {
+    /// A character device or FIFO, opened and written as it is.
+    Direct(PathBuf),
+    /// A regular file, or none yet: replaced through a temporary file in `folder`.
+    Replace {
+        path: PathBuf,
+        folder: PathBuf,
+        permissions: Option<Permissions>,
+    },
+}
+
+/// Checks everything [`write_atomically`] would, short of writing: the folder exists and takes
+/// new files, the path is not a folder, and a read-only file is only replaced with `force`.
+pub fn check(path: &Path, force: bool) -> Result<(), WriteError> {
+    prepare(path, force).map(drop)
+}
+
+/// Writes `contents` to `path` whole or not at all (see the module comment). A read-only file
+/// is refused unless `force`.
+pub fn write_atomically(
+    path: &Path,
+    contents: impl AsRef<[u8]>,
+    force: bool,
+) -> Result<(), WriteError> {
+    let io = |e: std::io::Error| WriteError::Io {
+        path: path.display().to_string(),
+        reason: plain(&e),
+    };
+    match prepare(path, force)? {
+        Target::Direct(device) => {
+            let mut file = fs::OpenOptions::new()
+                .write(true)
+                .open(device)
+                .map_err(io)?;
+            file.write_all(contents.as_ref())
+                .and_then(|()| file.flush())
+                .map_err(io)
+        }
+        Target::Replace {
+            path: target,
+            folder,
+            permissions,
+        } => {
+            let tmp = temporary(&folder, permissions.as_ref()).map_err(io)?;
+            let pending = Pending::register(tmp.path()).map_err(io)?;
+            // `fill` consumes the temporary file: renamed, or removed on its error.
+            let filled = fill(tmp, contents.as_ref(), permissions, &target);
+            drop(pending);
+            filled.map_err(io)?;
+            // The rename is durable once the folder is synced; a failure here loses nothing.
+            let _ = File::open(&folder).and_then(|d| d.sync_all());
+            Ok(())
+        }
+    }
+}
+
+fn fill(
+    mut tmp: tempfile::NamedTempFile,
+    contents: &[u8],
+    permissions: Option<Permissions>,
+    target: &Path,
+) -> std::io::Result<()> {
+    if let Some(p) = permissions {
+        // Exactly the old mode, which the umask may have narrowed at creation.
+        tmp.as_file().set_permissions(p)?;
+    }
+    tmp.write_all(contents)?;
+    tmp.as_file().sync_all()?;
+    tmp.persist(target).map_err(|e| e.error)?;
+    Ok(())
+}
+
+/// Whether two paths name the same existing file (through links, `.` and `..`).
+pub fn same_file(a: &Path, b: &Path) -> bool {
+    use std::os::unix::fs::MetadataExt;
+    match (fs::metadata(a), fs::metadata(b)) {
+        (Ok(a), Ok(b)) => a.dev() == b.dev() && a.ino() == b.ino(),
+        _ => false,
+    }
+}
+
+/// Removes every temporary file still being written and makes new writes fail: for a signal
+/// handler that is about to end the process.
+pub fn remove_unfinished() {
+    let mut pending = PENDING.lock().unwrap_or_else(|e| e.into_inner());
+    pending.closed = true;
+    for path in pending.paths.drain(..) {
+        let _ = fs::remove_file(path);
+    }
+}
+
+fn prepare(path: &Path, force: bool) -> Result<Target, WriteError> {
+    let shown = || path.display().to_string();
+    let target = follow_links(path).map_err(|e| WriteError::Io {
+        path: shown(),
+        reason: plain(&e),
+    })?;
+    let folder = match target.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    let permissions = match fs::metadata(&target) {
+        Ok(m) if is_device_or_fifo(&m) => return Ok(Target::Direct(target)),
+        Ok(m) if m.is_dir() => {
+            return Err(WriteError::NotAFile {
+                path: shown(),
+                what: "a folder",
+            });
+        }
+        Ok(m) if !m.is_file() => {
+            return Err(WriteError::NotAFile {
+                path: shown(),
+                what: "a block device or socket",
+            });
+        }
+        Ok(m) if m.permissions().readonly() && !force => {
+            return Err(WriteError::ReadOnly { path: shown() });
+        }
+        Ok(m) => Some(m.permissions()),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+            if !folder.is_dir() {
+                return Err(WriteError::NoFolder {
+                    path: shown(),
+                    folder: folder.display().to_string(),
+                });
+            }
+            None
+        }
+        Err(e) => {
+            return Err(WriteError::Io {
+                path: shown(),
+                reason: plain(&e),
+            });
+        }
+    };
+    // The one sure test that the folder takes a new file is making one.
+    let probe = temporary(&folder, None).map_err(|e| WriteError::Folder {
+        path: shown(),
+        folder: folder.display().to_string(),
+        reason: plain(&e),
+    })?;
+    let pending = Pending::register(probe.path());
+    drop(probe);
+    drop(pending);
+    Ok(Target::Replace {
+        path: target,
+        folder,
+        permissions,
     })
 }
 
-/// Lets `write` fill a temporary file beside `path` (with the same extension, for writers
-/// that choose a format by it), then renames it over `path`; on any error the temporary file
-/// is removed and `path` is untouched.
-pub fn replace_file<E: From<std::io::Error>>(
-    path: &Path,
-    write: impl FnOnce(&Path) -> Result<(), E>,
-) -> Result<(), E> {
-    let dir = path
-        .parent()
-        .filter(|d| !d.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let name = path
-        .file_name()
-        .and_then(|n| n.to_str())
-        .unwrap_or("output");
-    let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("tmp");
-    let tmp = dir.join(format!(".{name}.{}.tmp.{ext}", std::process::id()));
-    let result = write(&tmp).and_then(|()| Ok(std::fs::rename(&tmp, path)?));
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
+/// `path` with every symlink along its last component followed, even to a file that does not
+/// exist yet (a dangling link names the file to create).
+fn follow_links(path: &Path) -> std::io::Result<PathBuf> {
+    let mut current = path.to_path_buf();
+    for _ in 0..40 {
+        match fs::symlink_metadata(&current) {
+            Ok(m) if m.file_type().is_symlink() => {
+                let next = fs::read_link(&current)?;
+                current = match current.parent() {
+                    Some(dir) if next.is_relative() => dir.join(next),
+                    _ => next,
+                };
+            }
+            _ => return Ok(current),
+        }
     }
-    result
+    Err(std::io::Error::other("too many levels of symbolic links"))
 }
+
+/// A new file in `folder` with a short random name, so that any legal target name fits.
+fn temporary(
+    folder: &Path,
+    permissions: Option<&Permissions>,
+) -> std::io::Result<tempfile::NamedTempFile> {
+    use std::os::unix::fs::PermissionsExt;
+    let mut builder = tempfile::Builder::new();
+    builder.prefix(".tumble-").suffix(".tmp");
+    // A new file gets the usual mode less the umask, as any program's output would.
+    builder.permissions(
+        permissions
+            .cloned()
+            .unwrap_or_else(|| Permissions::from_mode(0o666)),
+    );
+    builder.tempfile_in(folder)
+}
+
+fn is_device_or_fifo(m: &fs::Metadata) -> bool {
+    use std::os::unix::fs::FileTypeExt;
+    m.file_type().is_char_device() || m.file_type().is_fifo()
+}
+
+/// An I/O error as a person reads it: "Permission denied", not `Os { code: 13, .. }`.
+fn plain(e: &std::io::Error) -> String {
+    let text = e.to_string();
+    match text.find(" (os error") {
+        Some(i) => text[..i].to_string(),
+        None => text,
+    }
+}
+
+struct Registry {
+    paths: Vec<PathBuf>,
+    closed: bool,
+}
+
+static PENDING: Mutex<Registry> = Mutex::new(Registry {
+    paths: Vec::new(),
+    closed: false,
+});
+
+/// A temporary file [`remove_unfinished`] removes if the process is stopped while it exists.
+struct Pending(PathBuf);
+
+impl Pending {
+    fn register(path: &Path) -> std::io::Result<Self> {
+        let mut pending = PENDING.lock().unwrap_or_else(|e| e.into_inner());
+        if pending.closed {
+            return Err(std::io::Error::other("interrupted"));
+        }
+        pending.paths.push(path.to_path_buf());
+        Ok(Pending(path.to_path_buf()))
+    }
+}
+
+impl Drop for Pending {
+    fn drop(&mut self) {
+        let mut pending = PENDING.lock().unwrap_or_else(|e| e.into_inner());
+        pending.paths.retain(|p| p != &self.0);
+    }
+}
+
+#[cfg(test)]
+#[path = "file_tests.rs"]
+mod tests;

@@ -5,11 +5,13 @@
 pub mod cells;
 mod csv;
 pub mod file;
+mod quote;
 mod table;
 
 pub use crate::preset::fields::choice_name as name;
 pub use csv::{CSV_HEADER, time_series_csv};
-pub use file::{replace_file, write_atomically};
+pub use file::{WriteError, write_atomically};
+pub use quote::{MAX_QUOTED, one_line, quote};
 pub use table::{display_width, model_label, summary_table};
 
 /// `value` as pretty JSON with a final newline.

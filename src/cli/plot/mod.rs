@@ -57,8 +57,8 @@ fn kind(path: &Path) -> Result<Kind, CliError> {
     }
 }
 
-/// Draws the figure into `path`, as SVG or PNG by its extension.
-pub fn save(path: &Path, figure: &impl Figure) -> Result<(), CliError> {
+/// Draws the figure, as SVG or PNG by the extension of `path`, and writes it there whole.
+pub fn save(path: &Path, figure: &impl Figure, force: bool) -> Result<(), CliError> {
     let kind = kind(path)?;
     static FONT_ONCE: std::sync::Once = std::sync::Once::new();
     FONT_ONCE.call_once(|| {
@@ -66,23 +66,45 @@ pub fn save(path: &Path, figure: &impl Figure) -> Result<(), CliError> {
         // report the missing font as a write error rather than panic.
         let _ = plotters::style::register_font(FAMILY, FontStyle::Normal, FONT);
     });
-    // Drawn into a temporary file and renamed, so an existing figure is replaced whole.
-    let result = tumble_core::report::replace_file(path, |tmp| -> DrawResult {
-        match kind {
-            Kind::Svg => {
-                let root = SVGBackend::new(tmp, figure.size()).into_drawing_area();
-                figure.draw(&root).and_then(|()| Ok(root.present()?))
-            }
-            Kind::Png => {
-                let root = BitMapBackend::new(tmp, figure.size()).into_drawing_area();
-                figure.draw(&root).and_then(|()| Ok(root.present()?))
-            }
-        }
-    });
-    result.map_err(|e| CliError::Write {
-        path: path.display().to_string(),
-        reason: e.to_string(),
-    })
+    let drawn = match kind {
+        Kind::Svg => svg(figure),
+        Kind::Png => png(figure),
+    };
+    let bytes = drawn.map_err(|e| {
+        CliError::Failed(format!(
+            "--plot {}: cannot draw the figure: {e}",
+            tumble_core::report::quote(&path.display().to_string())
+        ))
+    })?;
+    super::emit_bytes(&bytes, path, force)
+}
+
+fn svg(figure: &impl Figure) -> Result<Vec<u8>, Box<dyn Error>> {
+    let mut text = String::new();
+    {
+        let root = SVGBackend::with_string(&mut text, figure.size()).into_drawing_area();
+        figure.draw(&root)?;
+        root.present()?;
+    }
+    Ok(text.into_bytes())
+}
+
+/// Drawn into memory and encoded here, so that a PNG goes through the same file writer as
+/// everything else and its errors read as ours.
+fn png(figure: &impl Figure) -> Result<Vec<u8>, Box<dyn Error>> {
+    let (w, h) = figure.size();
+    let mut rgb = vec![0u8; w as usize * h as usize * 3];
+    {
+        let root = BitMapBackend::with_buffer(&mut rgb, (w, h)).into_drawing_area();
+        figure.draw(&root)?;
+        root.present()?;
+    }
+    let mut bytes = Vec::new();
+    let mut encoder = ::png::Encoder::new(&mut bytes, w, h);
+    encoder.set_color(::png::ColorType::Rgb);
+    encoder.set_depth(::png::BitDepth::Eight);
+    encoder.write_header()?.write_image_data(&rgb)?;
+    Ok(bytes)
 }
 
 /// The span of some values, widened a little so that curves do not touch the frame, and
