@@ -2,9 +2,11 @@
 
 mod error;
 pub mod fields;
+mod read;
 
 pub use error::InputError;
 pub use fields::{FIELDS, Field, validate};
+pub use read::{MAX_PRESET_BYTES, read_preset};
 
 use crate::model::Inputs;
 use std::path::Path;
@@ -35,7 +37,11 @@ pub fn parse(text: &str, source_name: &str) -> Result<Inputs, InputError> {
         InputError::Toml {
             source_name: source_name.to_string(),
             line,
-            message: format!("{} (in `{source}`)", e.message().trim_end()),
+            message: format!(
+                "{} (in `{}`)",
+                e.message().trim_end(),
+                crate::report::quote(source)
+            ),
         }
     })?;
     validate(&inputs)?;
@@ -57,11 +63,7 @@ pub fn load(name_or_path: &str) -> Result<Inputs, InputError> {
     }
     let path = Path::new(name_or_path);
     if path.exists() || name_or_path.ends_with(".toml") || name_or_path.contains('/') {
-        let text = std::fs::read_to_string(path).map_err(|e| InputError::Unreadable {
-            path: name_or_path.to_string(),
-            reason: e.to_string(),
-        })?;
-        return parse(&text, name_or_path);
+        return parse(&read_preset(path, name_or_path)?, name_or_path);
     }
     Err(InputError::UnknownPreset {
         name: name_or_path.to_string(),
