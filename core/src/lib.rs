@@ -24,7 +24,7 @@ use std::sync::atomic::AtomicBool;
 pub enum RunError {
     #[error(transparent)]
     Input(#[from] preset::InputError),
-    #[error("the run {0}")]
+    #[error("the run failed: {0}")]
     Solve(#[from] solver::SolveError),
 }
 

@@ -4,7 +4,15 @@
 use super::{CliError, Format, emit};
 use serde::Serialize;
 use tumble_core::model::atmosphere::{MAX_ALTITUDE_M, ussa76_density, ussa76_temperature_pressure};
+use tumble_core::preset::{self, Field};
 use tumble_core::report;
+
+fn rule(field: &Field) -> String {
+    match field.kind {
+        preset::fields::Kind::Number { rule, .. } => rule.describe(field.unit),
+        _ => String::new(),
+    }
+}
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum Model {
@@ -42,25 +50,31 @@ struct Row {
 }
 
 fn parse_altitude(text: &str) -> Result<f64, CliError> {
-    let z: f64 = text
-        .trim()
-        .parse()
-        .map_err(|_| CliError::Usage(format!("--altitudes-m: `{text}` is not a number")))?;
+    let z: f64 = text.trim().parse().map_err(|_| {
+        CliError::Usage(format!(
+            "--altitudes-m: `{}` is not a number",
+            report::quote(text)
+        ))
+    })?;
     if !(0.0..=MAX_ALTITUDE_M).contains(&z) {
         return Err(CliError::Usage(format!(
-            "--altitudes-m: {text} is outside 0 to {MAX_ALTITUDE_M} m"
+            "--altitudes-m: {} is outside 0 to {MAX_ALTITUDE_M} m",
+            report::quote(text)
         )));
     }
     Ok(z)
 }
 
 pub fn print(args: AtmosphereArgs) -> Result<(), CliError> {
-    if !(args.density_kg_m3 > 0.0 && args.density_kg_m3.is_finite()) {
-        return Err(CliError::Usage(format!(
-            "--density-kg-m3 = {}: must be a finite number > 0",
-            args.density_kg_m3
-        )));
-    }
+    // The same rule as the preset key the value stands for.
+    let field = preset::fields::find("atmosphere.density_kg_m3")?;
+    preset::fields::check(field, args.density_kg_m3).map_err(|_| {
+        CliError::Usage(format!(
+            "--density-kg-m3 = {}: {}",
+            preset::fields::format_number(args.density_kg_m3),
+            rule(field)
+        ))
+    })?;
     let rows = args
         .altitudes_m
         .iter()

@@ -72,6 +72,11 @@ pub fn run(args: MapArgs) -> Result<(), CliError> {
     }
     let outputs = args.shared.outputs(args.plot.as_deref());
     outputs.check(&args.preset)?;
+    if xs.len() * ys.len() <= sweep::MAX_RUNS {
+        let jobs = map::cell_inputs(&base, (xf.key, &xs), (yf.key, &ys))
+            .map_err(|e| sweep_error("--xs/--ys", e))?;
+        super::work::check("--xs/--ys", &jobs, args.shared.yes)?;
+    }
     let bar = progress(xs.len() * ys.len());
     let control = Control {
         cancel: &AtomicBool::new(false),
@@ -107,14 +112,21 @@ pub fn run(args: MapArgs) -> Result<(), CliError> {
         .find_map(|c| c.mode.as_ref().err().map(|e| (c, e)))
     {
         None => Ok(()),
-        Some((c, e)) => Err(CliError::Failed(format!(
-            "{failed} of {} runs failed; the first, {} = {}, {} = {}: {e}",
-            grid.cells.len(),
-            grid.x_key,
-            format_number(c.x),
-            grid.y_key,
-            format_number(c.y)
-        ))),
+        Some((c, e)) => {
+            // The cell's inputs, to name those that set extreme scales.
+            let inputs = sweep::with_value(&base, &grid.x_key, c.x)
+                .and_then(|i| sweep::with_value(&i, &grid.y_key, c.y))
+                .unwrap_or_else(|_| base.clone());
+            Err(CliError::Failed(format!(
+                "{failed} of {} runs failed; the first, {} = {}, {} = {}: {}",
+                grid.cells.len(),
+                grid.x_key,
+                format_number(c.x),
+                grid.y_key,
+                format_number(c.y),
+                tumble_core::report::run_failure(e, &inputs)
+            )))
+        }
     }
 }
 
@@ -177,7 +189,8 @@ fn character_map(base: &Inputs, (xf, yf): (&Field, &Field), g: &Grid) -> String 
         }
     }
     let (first, last) = (format_number(g.xs[0]), format_number(g.xs[nx - 1]));
-    let span = (2 * nx).saturating_sub(1 + first.len());
+    // The last label ends under the last column, at least a space after the first one.
+    let span = (2 * nx).saturating_sub(1 + first.len()).max(last.len() + 1);
     let _ = writeln!(out, "{:w$}  {first}{last:>span$}", "");
     let _ = writeln!(out, "{:w$}  {} ({})", "", xf.key, xf.unit);
     let compared = g.cells.iter().filter(|c| c.agrees().is_some()).count();

@@ -10,6 +10,7 @@ mod presets;
 pub mod run;
 mod sweep;
 mod sweep_rows;
+mod work;
 
 use clap::{Parser, Subcommand, ValueEnum};
 use std::path::PathBuf;
@@ -95,7 +96,8 @@ pub struct Shared {
     /// Replace a read-only --out or --plot file instead of refusing it.
     #[arg(long)]
     pub force: bool,
-    /// Start a sweep or map even when its estimated work is above the bound.
+    /// Start a sweep or map even when its work, estimated before any run, is above about ten
+    /// minutes of one core (run ignores it).
     #[arg(long)]
     pub yes: bool,
 }

@@ -32,7 +32,10 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
     }
     let outputs = args.shared.outputs(args.plot.as_deref());
     outputs.check(&args.preset)?;
-    let result = tumble_core::run(&inputs, &AtomicBool::new(false))?;
+    let result = tumble_core::run(&inputs, &AtomicBool::new(false)).map_err(|e| match e {
+        tumble_core::RunError::Solve(_) => CliError::Failed(report::run_failure(&e, &inputs)),
+        input => input.into(),
+    })?;
     let text = match args.shared.format {
         Format::Table => report::summary_table(&inputs, &result.summary),
         Format::Json => report::json(&result.summary),

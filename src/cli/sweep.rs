@@ -68,8 +68,9 @@ fn names<T: serde::de::DeserializeOwned>(
         .map(|s| {
             serde_json::from_value(serde_json::Value::String(s.trim().into())).map_err(|_| {
                 CliError::Usage(format!(
-                    "{flag} {text}: `{}` must be one of {allowed}",
-                    s.trim()
+                    "{flag} {}: `{}` must be one of {allowed}",
+                    tumble_core::report::quote(text),
+                    tumble_core::report::quote(s.trim())
                 ))
             })
         })
@@ -115,6 +116,12 @@ pub fn run(args: SweepArgs) -> Result<(), CliError> {
         )));
     }
     let jobs: Vec<_> = cases.iter().map(|c| c.inputs.clone()).collect();
+    let what = match (&args.values, &args.range) {
+        (Some(text), _) => format!("--values {}", tumble_core::report::quote(text)),
+        (None, Some(text)) => format!("--range {}", tumble_core::report::quote(text)),
+        (None, None) => String::new(),
+    };
+    super::work::check(&what, &jobs, args.shared.yes)?;
     let bar = progress(jobs.len());
     let control = Control {
         cancel: &AtomicBool::new(false),
@@ -122,8 +129,9 @@ pub fn run(args: SweepArgs) -> Result<(), CliError> {
     };
     let keep_samples = args.plot.is_some();
     let results = sweep::run_all(&jobs, &control, |run| {
+        // Thinned as each run ends: memory holds a figure's worth per run, not its grid.
         let samples = if keep_samples {
-            run.samples
+            plot::thin(run.samples)
         } else {
             Vec::new()
         };

@@ -269,13 +269,14 @@ impl<'a> Rows<'a> {
             return Ok(());
         };
         Err(CliError::Failed(format!(
-            "{} of {} runs failed; the first, {} = {} (model {}, root {}): {e}",
+            "{} of {} runs failed; the first, {} = {} (model {}, root {}): {}",
             failed.len(),
             self.cases.len(),
             self.field.key,
             format_number(case.value),
             name(&case.model),
             name(&case.root),
+            tumble_core::report::run_failure(e, &case.inputs),
         )))
     }
 }

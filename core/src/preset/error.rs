@@ -1,33 +1,37 @@
 //! Everything that can be wrong with a run's inputs: each message names the key or file.
+//! What the user typed is quoted through [`quote`]: escaped and cut, so a message stays one
+//! readable line.
+
+use crate::report::quote;
 
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum InputError {
-    #[error("{key} = {value}: {rule}")]
+    #[error("{key} = {}: {rule}", quote(.value))]
     OutOfRange {
         key: String,
         value: String,
         rule: String,
     },
-    #[error("{key} = {value}: not a number")]
+    #[error("{key} = {}: not a number", quote(.value))]
     NotANumber { key: String, value: String },
-    #[error("{key} = {value}: must be one of {allowed}")]
+    #[error("{key} = {}: must be one of {allowed}", quote(.value))]
     UnknownChoice {
         key: String,
         value: String,
         allowed: String,
     },
-    #[error("unknown key `{key}`; known keys: {known}")]
+    #[error("unknown key `{}`; known keys: {known}", quote(.key))]
     UnknownKey { key: String, known: String },
-    #[error("--set {arg}: expected KEY=VALUE, e.g. --set rocket.mass_kg=5000")]
+    #[error("--set {}: expected KEY=VALUE, e.g. --set rocket.mass_kg=5000", quote(.arg))]
     BadAssignment { arg: String },
-    #[error("{source_name}:{line}: {message}")]
+    #[error("{}:{line}: {message}", quote(.source_name))]
     Toml {
         source_name: String,
         line: usize,
         message: String,
     },
-    #[error("cannot read preset {path}: {reason}")]
+    #[error("cannot read preset {}: {reason}", quote(.path))]
     Unreadable { path: String, reason: String },
-    #[error("no preset named `{name}` (embedded: {available}; or give a path to a .toml file)")]
+    #[error("no preset named `{}` (embedded: {available}; or give a path to a .toml file)", quote(.name))]
     UnknownPreset { name: String, available: String },
 }

@@ -85,6 +85,12 @@ pub struct Field {
 /// Most output points a run may produce (about 100 MB of samples).
 pub const MAX_SAMPLES: f64 = 1e6;
 const HUGE: f64 = 1e12;
+/// Ten turns either way: any attitude, with room for a count of turns, and no number so large
+/// that a table or chart cannot show it.
+const ANGLE: Rule = Rule::Between {
+    min: -3600.0,
+    max: 3600.0,
+};
 
 macro_rules! fields {
     ($( $key:literal => $($path:ident).+ : $kind:ident $(($($arg:tt)*))?, $section:ident, $unit:literal, $label:literal; )*) => {
@@ -158,11 +164,11 @@ fields! {
     "rocket.friction_drag" => rocket.friction_drag: Number(Rule::NonNegative { max: 1e3 }, Step::Add(0.01)), Rocket, "", "friction drag C_D0";
     "rocket.induced_drag_factor" => rocket.induced_drag_factor: Number(Rule::NonNegative { max: 1e3 }, Step::Add(0.05)), Rocket, "", "induced drag K";
     "rocket.inertia_kg_m2" => rocket.inertia_kg_m2: OptionalNumber(Rule::Positive { max: 1e30 }, Step::Times(1.2)), Rocket, "kg·m²", "inertia I";
-    "initial.alpha_deg" => initial.alpha_deg: Number(Rule::Finite, Step::Add(1.0)), Initial, "deg", "angle of attack α₀";
+    "initial.alpha_deg" => initial.alpha_deg: Number(ANGLE, Step::Add(1.0)), Initial, "deg", "angle of attack α₀";
     "initial.alpha_rate_deg_s" => initial.alpha_rate_deg_s: Number(Rule::Finite, Step::Add(0.1)), Initial, "deg/s", "pitch rate α̇₀";
     "initial.speed_m_s" => initial.speed_m_s: Number(Rule::Positive { max: 1e5 }, Step::Add(5.0)), Initial, "m/s", "speed V₀";
-    "initial.flight_path_deg" => initial.flight_path_deg: Number(Rule::Finite, Step::Add(1.0)), Initial, "deg", "flight path γ₀";
-    "initial.x_m" => initial.x_m: Number(Rule::Finite, Step::Add(100.0)), Initial, "m", "downrange X₀";
+    "initial.flight_path_deg" => initial.flight_path_deg: Number(ANGLE, Step::Add(1.0)), Initial, "deg", "flight path γ₀";
+    "initial.x_m" => initial.x_m: Number(Rule::Between { min: -1e8, max: 1e8 }, Step::Add(100.0)), Initial, "m", "downrange X₀";
     "initial.altitude_m" => initial.altitude_m: Number(Rule::NonNegative { max: MAX_ALTITUDE_M }, Step::Add(100.0)), Initial, "m", "altitude Z₀";
     "run.model" => run.model: Choice(&["reduced", "direct"]), Run, "", "formulation";
     "run.root" => run.root: Choice(&["plus", "minus"]), Run, "", "root of α‴";

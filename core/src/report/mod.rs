@@ -4,12 +4,14 @@
 
 pub mod cells;
 mod csv;
+mod extreme;
 pub mod file;
 mod quote;
 mod table;
 
 pub use crate::preset::fields::choice_name as name;
 pub use csv::{CSV_HEADER, time_series_csv};
+pub use extreme::{extreme_inputs, run_failure};
 pub use file::{WriteError, write_atomically};
 pub use quote::{MAX_QUOTED, one_line, quote};
 pub use table::{display_width, model_label, summary_table};

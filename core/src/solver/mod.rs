@@ -169,9 +169,9 @@ impl fmt::Display for SolveError {
                 )
             }
             SolveError::StepSizeUnderflow { t, h } => {
-                write!(f, "step size fell to {h:.3e} s at t = {t:.6} s")
+                write!(f, "its step size fell to {h:e} s at t = {t:.6} s")
             }
-            SolveError::NonFinite { t } => write!(f, "the state became non-finite at t = {t:.3} s"),
+            SolveError::NonFinite { t } => write!(f, "its state became non-finite at t = {t:.3} s"),
             SolveError::Diverged { t, reason } => write!(f, "diverged at t = {t:.3} s: {reason}"),
         }
     }

@@ -96,6 +96,26 @@ impl Grid {
     }
 }
 
+/// The inputs of every cell, row by row (y-major), each validated.
+pub fn cell_inputs(
+    base: &Inputs,
+    (x_key, xs): (&str, &[f64]),
+    (y_key, ys): (&str, &[f64]),
+) -> Result<Vec<Inputs>, SweepError> {
+    let columns = xs
+        .iter()
+        .map(|&x| sweep::with_value(base, x_key, x))
+        .collect::<Result<Vec<_>, _>>()?;
+    sweep::numeric_field(y_key)?;
+    let mut jobs = Vec::with_capacity(xs.len() * ys.len());
+    for &y in ys {
+        for column in &columns {
+            jobs.push(sweep::with_value(column, y_key, y)?);
+        }
+    }
+    Ok(jobs)
+}
+
 /// Runs every cell of the grid in parallel (see [`sweep::run_all`]).
 pub fn map(
     base: &Inputs,
@@ -110,17 +130,7 @@ pub fn map(
             count,
         });
     }
-    let columns = xs
-        .iter()
-        .map(|&x| sweep::with_value(base, x_key, x))
-        .collect::<Result<Vec<_>, _>>()?;
-    sweep::numeric_field(y_key)?;
-    let mut jobs = Vec::with_capacity(count);
-    for &y in ys {
-        for column in &columns {
-            jobs.push(sweep::with_value(column, y_key, y)?);
-        }
-    }
+    let jobs = cell_inputs(base, (x_key, xs), (y_key, ys))?;
     let modes = match sweep::run_all(&jobs, control, |run| run.summary.mode) {
         Ok(modes) => modes,
         Err(c) => return Ok(Err(c)),

@@ -3,6 +3,7 @@
 //! scheduling. `tumble sweep`, `tumble map` and the explorer all go through [`run_all`].
 
 pub mod map;
+pub mod work;
 
 use crate::RunError;
 use crate::model::{Inputs, ModelKind, Root};
@@ -12,7 +13,8 @@ use crate::sim::Run;
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicBool, Ordering};
 
-/// Most runs one sweep or map may ask for: about ten seconds of work on two cores.
+/// Most runs one sweep or map may ask for (a 316 × 316 map of plain runs took 83 s on two
+/// cores); the work they ask for is bounded apart, by [`work`].
 pub const MAX_RUNS: usize = 100_000;
 
 /// Why a sweep cannot start; each message names the key or the text and the rule.
@@ -22,7 +24,7 @@ pub enum SweepError {
     Input(#[from] InputError),
     #[error("{key}: not a numeric key, so it cannot be swept (numeric keys: {numeric})")]
     NotNumeric { key: String, numeric: String },
-    #[error("{text}: {rule}")]
+    #[error("{}: {rule}", crate::report::quote(.text))]
     BadValues { text: String, rule: String },
     #[error("{what} gives {count} runs; at most {MAX_RUNS} fit in one sweep")]
     TooMany { what: String, count: usize },
@@ -169,9 +171,10 @@ where
     Ok(results)
 }
 
-/// The values `START:STOP:STEP` names: START, START + STEP, … up to STOP included (within a
-/// rounding error), each rounded to 12 significant digits so that 0:1:0.1 gives 0.3, not
-/// 0.30000000000000004.
+/// The values `START:STOP:STEP` names: START + k·STEP for k = 0, 1, … up to STOP included
+/// (within a rounding error), each computed as such rather than accumulated, and not rounded:
+/// 0:1:0.1 gives 3 × 0.1 = 0.30000000000000004, which prints as itself, so that a value
+/// read back from the output is the value that ran.
 pub fn parse_range(text: &str) -> Result<Vec<f64>, SweepError> {
     let bad = |rule: &str| SweepError::BadValues {
         text: text.into(),
@@ -185,7 +188,12 @@ pub fn parse_range(text: &str) -> Result<Vec<f64>, SweepError> {
         s.parse::<f64>()
             .ok()
             .filter(|v| v.is_finite())
-            .ok_or_else(|| bad(&format!("{what} `{s}` is not a finite number")))
+            .ok_or_else(|| {
+                bad(&format!(
+                    "{what} `{}` is not a finite number",
+                    crate::report::quote(s)
+                ))
+            })
     };
     let (start, stop, step) = (
         number(start, "START")?,
@@ -201,13 +209,17 @@ pub fn parse_range(text: &str) -> Result<Vec<f64>, SweepError> {
     // A thousandth of a step absorbs the rounding of (STOP − START) / STEP.
     let intervals = ((stop - start) / step + 1e-3).floor();
     if intervals.is_nan() || intervals >= MAX_RUNS as f64 {
+        let count = if intervals < 1e15 {
+            format!("{}", intervals as u64 + 1)
+        } else {
+            format!("more than {MAX_RUNS}")
+        };
         return Err(bad(&format!(
-            "gives {:.3e} values; at most {MAX_RUNS} fit in one sweep",
-            intervals + 1.0
+            "gives {count} values; at most {MAX_RUNS} fit in one sweep"
         )));
     }
     Ok((0..=intervals as usize)
-        .map(|i| round_significant(start + i as f64 * step))
+        .map(|k| start + k as f64 * step)
         .collect())
 }
 
@@ -219,7 +231,10 @@ pub fn parse_list(text: &str) -> Result<Vec<f64>, SweepError> {
             let s = s.trim();
             s.parse::<f64>().map_err(|_| SweepError::BadValues {
                 text: text.into(),
-                rule: format!("`{s}` is not a number (expected V1,V2,…, e.g. 5,45,85)"),
+                rule: format!(
+                    "`{}` is not a number (expected V1,V2,…, e.g. 5,45,85)",
+                    crate::report::quote(s)
+                ),
             })
         })
         .collect::<Result<Vec<f64>, _>>()?;
@@ -241,18 +256,25 @@ pub fn parse_values(text: &str) -> Result<Vec<f64>, SweepError> {
     }
 }
 
-fn round_significant(v: f64) -> f64 {
-    format!("{v:.11e}").parse().unwrap_or(v)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
-    fn range_includes_its_end_and_gives_clean_values() {
-        assert_eq!(parse_range("0:1:0.1").unwrap()[3], 0.3);
-        assert_eq!(parse_range("0:1:0.1").unwrap().len(), 11);
+    fn range_values_are_exactly_start_plus_k_steps_and_include_the_end() {
+        let tenths = parse_range("0:1:0.1").unwrap();
+        assert_eq!(tenths.len(), 11);
+        for (k, v) in tenths.iter().enumerate() {
+            assert_eq!(*v, k as f64 * 0.1);
+        }
+        let big = parse_range("1000000000000:1000000000010:1").unwrap();
+        assert_eq!(big.len(), 11);
+        for (k, v) in big.iter().enumerate() {
+            assert_eq!(*v, 1e12 + k as f64);
+        }
+        let fine = parse_range("1:1.0000000001:0.00000000001").unwrap();
+        assert_eq!(fine.len(), 11);
+        assert!(fine.windows(2).all(|w| w[0] < w[1]), "{fine:?}");
         assert_eq!(
             parse_range("10:-10:-5").unwrap(),
             [10.0, 5.0, 0.0, -5.0, -10.0]
@@ -268,7 +290,9 @@ mod tests {
             ("0:10:0", "must not be zero"),
             ("0:10:-1", "sign"),
             ("0:x:1", "STOP `x`"),
-            ("0:1e9:1", "at most"),
+            ("0:1e9:1", "gives 1000000001 values; at most 100000"),
+            ("0:100000:1", "gives 100001 values; at most 100000"),
+            ("0:1e300:1e-300", "gives more than 100000 values"),
             ("0:inf:1", "finite"),
         ] {
             let e = parse_range(text).unwrap_err().to_string();

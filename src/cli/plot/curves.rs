@@ -1,7 +1,7 @@
 //! Trajectory, α(t) and V(t), one curve per run, overlaid with a legend: the figure of a run or
 //! of a sweep.
 
-use super::{DrawResult, Figure, draw_legend, font, span};
+use super::{DrawResult, Figure, draw_legend, font, on_axis, span};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use tumble_core::model::formulation::Sample;
@@ -60,6 +60,11 @@ impl Curves<'_> {
     where
         DB::ErrorType: 'static,
     {
+        // Kept on the axis, like the span: plotters overflows on a point far outside it.
+        let point = |s: &Sample| {
+            let (x, y) = point(s);
+            (on_axis(x), on_axis(y))
+        };
         let points = || {
             self.curves
                 .iter()

@@ -1,7 +1,7 @@
 //! The mode map as a figure: one coloured cell per grid point and, over it, the boundary that
 //! the pendulum picture of docs/model.md, "Reference cases" predicts.
 
-use super::{DrawResult, Figure, draw_legend, font};
+use super::{DrawResult, Figure, draw_legend, font, on_axis};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use tumble_core::sim::mode::ModeKind;
@@ -29,17 +29,21 @@ const LEGEND: [(Option<ModeKind>, &str, RGBColor); 6] = [
 ];
 
 /// Cell edges for sorted grid values: midpoints between neighbours, and half a spacing
-/// beyond each end.
+/// beyond each end; halves are taken first so that ±1e308 do not overflow, and the edges are
+/// kept on the axis.
 fn edges(values: &[f64]) -> Vec<f64> {
     let n = values.len();
-    if n == 1 {
-        return vec![values[0] - 0.5, values[0] + 0.5];
-    }
+    let half_gap = |a: f64, b: f64| 0.5 * b - 0.5 * a;
     let mut e = Vec::with_capacity(n + 1);
-    e.push(values[0] - 0.5 * (values[1] - values[0]));
-    e.extend(values.windows(2).map(|w| 0.5 * (w[0] + w[1])));
-    e.push(values[n - 1] + 0.5 * (values[n - 1] - values[n - 2]));
-    e
+    if n == 1 {
+        let pad = 0.5f64.max(values[0].abs() * 0.05);
+        e.extend([values[0] - pad, values[0] + pad]);
+    } else {
+        e.push(values[0] - half_gap(values[0], values[1]));
+        e.extend(values.windows(2).map(|w| 0.5 * w[0] + 0.5 * w[1]));
+        e.push(values[n - 1] + half_gap(values[n - 2], values[n - 1]));
+    }
+    e.into_iter().map(on_axis).collect()
 }
 
 impl Figure for ModeMap<'_> {

@@ -4,9 +4,11 @@
 
 mod curves;
 mod map;
+mod thin;
 
 pub use curves::{Curve, Curves};
 pub use map::ModeMap;
+pub use thin::thin;
 
 use super::CliError;
 use plotters::coord::Shift;
@@ -60,12 +62,6 @@ fn kind(path: &Path) -> Result<Kind, CliError> {
 /// Draws the figure, as SVG or PNG by the extension of `path`, and writes it there whole.
 pub fn save(path: &Path, figure: &impl Figure, force: bool) -> Result<(), CliError> {
     let kind = kind(path)?;
-    static FONT_ONCE: std::sync::Once = std::sync::Once::new();
-    FONT_ONCE.call_once(|| {
-        // The font is compiled in and parses; were it not to, the first text drawn would
-        // report the missing font as a write error rather than panic.
-        let _ = plotters::style::register_font(FAMILY, FontStyle::Normal, FONT);
-    });
     let drawn = match kind {
         Kind::Svg => svg(figure),
         Kind::Png => png(figure),
@@ -79,7 +75,17 @@ pub fn save(path: &Path, figure: &impl Figure, force: bool) -> Result<(), CliErr
     super::emit_bytes(&bytes, path, force)
 }
 
+fn register_font() {
+    static FONT_ONCE: std::sync::Once = std::sync::Once::new();
+    FONT_ONCE.call_once(|| {
+        // The font is compiled in and parses; were it not to, the first text drawn would
+        // report the missing font as a drawing error rather than panic.
+        let _ = plotters::style::register_font(FAMILY, FontStyle::Normal, FONT);
+    });
+}
+
 fn svg(figure: &impl Figure) -> Result<Vec<u8>, Box<dyn Error>> {
+    register_font();
     let mut text = String::new();
     {
         let root = SVGBackend::with_string(&mut text, figure.size()).into_drawing_area();
@@ -92,6 +98,7 @@ fn svg(figure: &impl Figure) -> Result<Vec<u8>, Box<dyn Error>> {
 /// Drawn into memory and encoded here, so that a PNG goes through the same file writer as
 /// everything else and its errors read as ours.
 fn png(figure: &impl Figure) -> Result<Vec<u8>, Box<dyn Error>> {
+    register_font();
     let (w, h) = figure.size();
     let mut rgb = vec![0u8; w as usize * h as usize * 3];
     {
@@ -107,23 +114,37 @@ fn png(figure: &impl Figure) -> Result<Vec<u8>, Box<dyn Error>> {
     Ok(bytes)
 }
 
+/// Largest magnitude an axis reaches: plotters' tick computation never returns on a span
+/// that overflows (±1e308), so values beyond are drawn at this edge.
+const AXIS_LIMIT: f64 = 1e300;
+
+/// `v` within ±[`AXIS_LIMIT`] (NaN as 0): a coordinate every axis can take.
+fn on_axis(v: f64) -> f64 {
+    if v.is_nan() {
+        0.0
+    } else {
+        v.clamp(-AXIS_LIMIT, AXIS_LIMIT)
+    }
+}
+
 /// The span of some values, widened a little so that curves do not touch the frame, and
-/// opened up when every value is the same.
+/// opened up when every value is the same (to within rounding); always finite.
 fn span(values: impl Iterator<Item = f64>) -> std::ops::Range<f64> {
     let (lo, hi) = values
         .filter(|v| v.is_finite())
+        .map(on_axis)
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
             (lo.min(v), hi.max(v))
         });
     if !lo.is_finite() {
         return 0.0..1.0;
     }
-    let pad = if hi > lo {
+    let pad = if hi - lo > 1e-12 * lo.abs().max(hi.abs()) {
         0.04 * (hi - lo)
     } else {
         0.5f64.max(lo.abs() * 0.05)
     };
-    (lo - pad)..(hi + pad)
+    on_axis(lo - pad)..on_axis(hi + pad)
 }
 
 /// The legend of every figure: upper right, on a light box.
@@ -142,6 +163,9 @@ where
         .draw()?;
     Ok(())
 }
+
+#[cfg(test)]
+mod tests;
 
 fn font(size: u32) -> TextStyle<'static> {
     (FAMILY, size).into_font().into()
