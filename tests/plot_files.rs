@@ -100,11 +100,14 @@ fn map_plots_cells_and_the_predicted_boundary() {
 }
 
 #[test]
-fn an_unwritable_plot_is_a_one_line_error_with_exit_1() {
+fn a_plot_into_a_missing_folder_is_refused_with_exit_2_before_the_run() {
     let dir = scratch("missing-dir");
     let out = Tumble::new(&["run", "--plot"])
         .arg(dir.join("run.png"))
         .output();
-    let err = one_line_error(&out, 1, "a plot into a missing folder");
-    assert!(err.starts_with("tumble: cannot write"), "{err}");
+    let err = one_line_error(&out, 2, "a plot into a missing folder");
+    assert!(
+        err.starts_with("tumble: cannot write") && err.contains("does not exist"),
+        "{err}"
+    );
 }

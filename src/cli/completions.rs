@@ -15,7 +15,7 @@ pub struct CompletionsArgs {
 pub fn completions(args: CompletionsArgs) -> Result<(), CliError> {
     let mut script = Vec::new();
     clap_complete::generate(args.shell, &mut Args::command(), "tumble", &mut script);
-    emit(&String::from_utf8_lossy(&script), None)
+    emit(&String::from_utf8_lossy(&script), None, false)
 }
 
 #[derive(Debug, Clone, clap::Args)]
@@ -47,5 +47,5 @@ pub fn man(args: ManArgs) -> Result<(), CliError> {
         .source(concat!("tumble ", env!("CARGO_PKG_VERSION")))
         .render(&mut roff)
         .expect("writing to memory cannot fail");
-    emit(&String::from_utf8_lossy(&roff), None)
+    emit(&String::from_utf8_lossy(&roff), None, false)
 }

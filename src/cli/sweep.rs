@@ -1,7 +1,7 @@
 //! `tumble sweep`: one input over a list or a range of values, for one or more roots and
 //! formulations, on all cores; printed as a table, JSON or CSV in the order of the values.
 
-use super::{CliError, Format, Shared, emit, plot, sweep_rows};
+use super::{CliError, Format, Shared, plot, sweep_rows};
 use indicatif::{ProgressBar, ProgressStyle};
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -68,8 +68,9 @@ fn names<T: serde::de::DeserializeOwned>(
         .map(|s| {
             serde_json::from_value(serde_json::Value::String(s.trim().into())).map_err(|_| {
                 CliError::Usage(format!(
-                    "{flag} {text}: `{}` must be one of {allowed}",
-                    s.trim()
+                    "{flag} {}: `{}` must be one of {allowed}",
+                    tumble_core::report::quote(text),
+                    tumble_core::report::quote(s.trim())
                 ))
             })
         })
@@ -107,6 +108,8 @@ pub fn run(args: SweepArgs) -> Result<(), CliError> {
     if let Some(path) = &args.plot {
         plot::check_path(path)?;
     }
+    let outputs = args.shared.outputs(args.plot.as_deref());
+    outputs.check(&args.preset)?;
     let cases = sweep::cases(&base, field.key, &values, &models, &roots)
         .map_err(|e| sweep_error("--param", e))?;
     if args.plot.is_some() && cases.len() > plot::MAX_CURVES {
@@ -117,6 +120,12 @@ pub fn run(args: SweepArgs) -> Result<(), CliError> {
         )));
     }
     let jobs: Vec<_> = cases.iter().map(|c| c.inputs.clone()).collect();
+    let what = match (&args.values, &args.range) {
+        (Some(text), _) => format!("--values {}", tumble_core::report::quote(text)),
+        (None, Some(text)) => format!("--range {}", tumble_core::report::quote(text)),
+        (None, None) => String::new(),
+    };
+    super::work::check(&what, &jobs, args.shared.yes)?;
     let bar = progress(jobs.len());
     let control = Control {
         cancel: &AtomicBool::new(false),
@@ -124,8 +133,9 @@ pub fn run(args: SweepArgs) -> Result<(), CliError> {
     };
     let keep_samples = args.plot.is_some();
     let results = sweep::run_all(&jobs, &control, |run| {
+        // Thinned as each run ends: memory holds a figure's worth per run, not its grid.
         let samples = if keep_samples {
-            run.samples
+            plot::thin(run.samples)
         } else {
             Vec::new()
         };
@@ -140,9 +150,9 @@ pub fn run(args: SweepArgs) -> Result<(), CliError> {
         Format::Json => rows.json(),
         Format::Csv => rows.csv(),
     };
-    emit(&text, args.shared.out.as_deref())?;
+    outputs.emit(&text)?;
     if let Some(path) = &args.plot {
-        plot::save(path, &rows.figure())?;
+        plot::save(path, &rows.figure(), outputs.force)?;
     }
     rows.failure()
 }

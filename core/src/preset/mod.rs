@@ -2,9 +2,11 @@
 
 mod error;
 pub mod fields;
+mod read;
 
 pub use error::InputError;
 pub use fields::{FIELDS, Field, validate};
+pub use read::{MAX_PRESET_BYTES, read_preset};
 
 use crate::model::Inputs;
 use crate::model::table::Table;
@@ -50,7 +52,11 @@ pub fn parse_in(text: &str, source_name: &str, dir: &Path) -> Result<Inputs, Inp
         InputError::Toml {
             source_name: source_name.to_string(),
             line,
-            message: format!("{} (in `{source}`)", e.message().trim_end()),
+            message: format!(
+                "{} (in `{}`)",
+                e.message().trim_end(),
+                crate::report::quote(source)
+            ),
         }
     })?;
     attach_table(&mut inputs, dir)?;
@@ -95,12 +101,8 @@ pub fn load(name_or_path: &str) -> Result<Inputs, InputError> {
     }
     let path = Path::new(name_or_path);
     if path.exists() || name_or_path.ends_with(".toml") || name_or_path.contains('/') {
-        let text = std::fs::read_to_string(path).map_err(|e| InputError::Unreadable {
-            path: name_or_path.to_string(),
-            reason: e.to_string(),
-        })?;
         let dir = path.parent().unwrap_or(Path::new("."));
-        return parse_in(&text, name_or_path, dir);
+        return parse_in(&read_preset(path, name_or_path)?, name_or_path, dir);
     }
     Err(InputError::UnknownPreset {
         name: name_or_path.to_string(),
