@@ -9,6 +9,7 @@ use crate::model::{Inputs, ModelKind, Root};
 use crate::preset::fields::{self, Kind};
 use crate::preset::{Field, InputError, validate};
 use crate::sim::Run;
+use crate::solver::SolveError;
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicBool, Ordering};
 
@@ -158,7 +159,13 @@ where
     let results: Vec<Result<T, RunError>> = jobs
         .par_iter()
         .map(|inputs| {
-            let result = crate::run(inputs, control.cancel).map(&keep);
+            // Once cancelled, the runs not yet started end as a started one would at its
+            // first check, without building their bodies: 10⁵ of those took a third of a second.
+            let result = if control.cancel.load(Ordering::Relaxed) {
+                Err(RunError::Solve(SolveError::Cancelled { t: 0.0 }))
+            } else {
+                crate::run(inputs, control.cancel).map(&keep)
+            };
             (control.on_done)(done.fetch_add(1, Ordering::Relaxed) + 1);
             result
         })
