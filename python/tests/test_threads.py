@@ -47,32 +47,20 @@ def test_two_threads_solve_in_about_the_time_of_one():
 
 def test_python_runs_while_another_thread_solves():
     # Whatever the load on the machine: with the GIL held the main thread would not advance
-    # at all while the solve runs; released, it gets a share of a core like any thread.
-    def count_for(seconds):
-        n, end = 0, time.perf_counter() + seconds
-        while time.perf_counter() < end:
+    # while the solve runs (but for one switch interval, 5 ms); released, it runs about as
+    # fast as beside a thread that only sleeps.
+    def count_while_alive(worker):
+        worker.start()
+        start, n = time.perf_counter(), 0
+        while worker.is_alive():
             n += 1
-        return n
+        worker.join()
+        return n / (time.perf_counter() - start)
 
-    state = {}
-
-    def solve():
-        state["start"] = time.perf_counter()
-        run_slow()
-        state["end"] = time.perf_counter()
-
-    baseline = count_for(0.2) / 0.2
-    worker = threading.Thread(target=solve)
-    worker.start()
-    while "start" not in state:
-        time.sleep(0.001)
-    n = 0
-    while worker.is_alive():
-        n += 1
-        time.perf_counter()
-    worker.join()
-    solving = state["end"] - state["start"]
-    assert n > 0.2 * baseline * solving, f"{n} steps in {solving:.3f} s; {baseline:.0f}/s alone"
+    run_slow()
+    idle = count_while_alive(threading.Thread(target=time.sleep, args=(0.3,)))
+    solving = count_while_alive(threading.Thread(target=run_slow))
+    assert solving > 0.1 * idle, f"{solving:.0f} loops/s beside a solve, {idle:.0f} beside a sleep"
 
 
 def interrupt_after(seconds):
