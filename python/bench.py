@@ -10,6 +10,7 @@
 
 import os
 import pathlib
+import resource
 import subprocess
 import sys
 import time
@@ -56,10 +57,32 @@ args = dict(param="initial.alpha_deg", range="0:99.9:0.1")
 assert len(tumble.sweep("ariane5-frm", **args)) == 1000
 cmd = [binary, "sweep", "ariane5-frm", "--param", "initial.alpha_deg", "--range", "0:99.9:0.1",
        "--format", "json"]
-tries = 7
-cli = best(lambda: subprocess.run(cmd, check=True, capture_output=True), tries)
-py = best(lambda: tumble.sweep("ariane5-frm", **args), tries)
-py_rows = best(lambda: tumble.sweep("ariane5-frm", **args).rows, tries)
-print(f"1000-run sweep: binary {cli * 1e3:.1f} ms, tumble.sweep {py * 1e3:.1f} ms "
-      f"({(py / cli - 1) * 100:+.1f} %), with .rows {py_rows * 1e3:.1f} ms "
-      f"({(py_rows / cli - 1) * 100:+.1f} %)")
+
+
+def cpu(who):
+    r = resource.getrusage(who)
+    return r.ru_utime + r.ru_stime
+
+
+def measure(f, who):
+    """(wall, CPU) seconds of one call; CPU counts every thread, and no waiting for a core."""
+    c, w = cpu(who), time.perf_counter()
+    f()
+    return time.perf_counter() - w, cpu(who) - c
+
+
+kinds = {
+    "binary": (lambda: subprocess.run(cmd, check=True, capture_output=True), resource.RUSAGE_CHILDREN),
+    "tumble.sweep": (lambda: tumble.sweep("ariane5-frm", **args), resource.RUSAGE_SELF),
+    "with .rows": (lambda: tumble.sweep("ariane5-frm", **args).rows, resource.RUSAGE_SELF),
+}
+times = {k: [] for k in kinds}
+for _ in range(15):  # interleaved, so each sees the same load
+    for k, (f, who) in kinds.items():
+        times[k].append(measure(f, who))
+wall = {k: min(t[0] for t in v) for k, v in times.items()}
+cpus = {k: min(t[1] for t in v) for k, v in times.items()}
+print("1000-run sweep, least of 15 (wall; CPU):")
+for k in kinds:
+    print(f"  {k}: {wall[k] * 1e3:.1f} ms ({(wall[k] / wall['binary'] - 1) * 100:+.1f} %); "
+          f"{cpus[k] * 1e3:.1f} ms CPU ({(cpus[k] / cpus['binary'] - 1) * 100:+.1f} %)")

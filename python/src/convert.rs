@@ -5,7 +5,7 @@
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
-use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyString};
+use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyModule, PyString};
 
 static JSON_LOADS: PyOnceLock<Py<PyAny>> = PyOnceLock::new();
 
@@ -104,4 +104,15 @@ pub fn names_text(names: &Bound<'_, PyAny>) -> PyResult<String> {
         parts.push(item?.extract::<String>()?);
     }
     Ok(parts.join(","))
+}
+
+/// The pandas module, or an ImportError that says what needs it and how to get it.
+pub fn pandas(py: Python<'_>) -> PyResult<Bound<'_, PyModule>> {
+    py.import("pandas").map_err(|e| {
+        let err = pyo3::exceptions::PyImportError::new_err(
+            "to_pandas() needs pandas, which is not installed: pip install pandas",
+        );
+        err.set_cause(py, Some(e));
+        err
+    })
 }

@@ -20,7 +20,7 @@ pub fn presets(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
 }
 
 /// Every preset key `with_values` and `set=` accept, each with its unit and rule: a dict of
-/// key → {"label", "unit", "rule"} in the order of `docs/cli.md`'s key table.
+/// key → {"label", "unit", "rule"}, in the order of the core's key table.
 #[pyfunction]
 pub fn keys(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     let out = PyDict::new(py);

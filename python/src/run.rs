@@ -129,7 +129,7 @@ impl Run {
 
     /// The time series as a pandas DataFrame, one column per series key (needs pandas).
     fn to_pandas<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        let pandas = py.import("pandas")?;
+        let pandas = crate::convert::pandas(py)?;
         pandas.getattr("DataFrame")?.call1((self.series(py)?,))
     }
 

@@ -254,7 +254,9 @@ impl Sweep {
             .map(|r| r.as_ref().err().map(ToString::to_string))
             .collect();
         columns.set_item("error", errors)?;
-        py.import("pandas")?.getattr("DataFrame")?.call1((columns,))
+        crate::convert::pandas(py)?
+            .getattr("DataFrame")?
+            .call1((columns,))
     }
 
     fn __len__(&self) -> usize {
@@ -428,7 +430,9 @@ impl Map {
             .map(|c| c.mode.as_ref().err().map(ToString::to_string))
             .collect();
         columns.set_item("error", errors)?;
-        py.import("pandas")?.getattr("DataFrame")?.call1((columns,))
+        crate::convert::pandas(py)?
+            .getattr("DataFrame")?
+            .call1((columns,))
     }
 
     fn __len__(&self) -> usize {
