@@ -19,7 +19,7 @@ venv=${TUMBLE_VENV:-$target/python-ci-venv}
 # As if activated: the build backend runs the `maturin` command from here.
 export PATH="$venv/bin:$PATH"
 "$venv/bin/python" -m pip install --quiet --disable-pip-version-check \
-    maturin numpy pandas pyarrow pytest
+    maturin numpy pandas pyarrow pytest mypy
 # maturin is in the environment already, so the build needs no isolated copy of it.
 "$venv/bin/python" -m pip install --quiet --disable-pip-version-check --no-build-isolation ./python
 

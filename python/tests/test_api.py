@@ -90,3 +90,13 @@ def test_the_package_ships_its_types():
     root = pathlib.Path(tumble.__file__).parent
     assert (root / "py.typed").is_file()
     assert (root / "__init__.pyi").is_file()
+
+
+def test_the_stubs_match_the_module():
+    pytest.importorskip("mypy")
+    import subprocess
+    import sys
+
+    out = subprocess.run([sys.executable, "-m", "mypy.stubtest", "tumble", "--ignore-missing-stub"],
+                         capture_output=True, text=True)
+    assert out.returncode == 0, out.stdout + out.stderr

@@ -1,7 +1,7 @@
 """Type stubs for tumble: runs, sweeps and fall-mode maps of falling rockets, stages and debris."""
 
 import os
-from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple, Union
+from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple, Union, final
 
 import numpy as np
 import numpy.typing as npt
@@ -31,6 +31,7 @@ def presets() -> Dict[str, str]:
 def keys() -> Dict[str, Dict[str, str]]:
     """Every preset key ``with_values`` and ``set=`` accept: key → {"label", "unit", "rule"}."""
 
+@final
 class Inputs:
     """The inputs of one run: a preset with any overrides, always valid."""
 
@@ -51,10 +52,11 @@ class Inputs:
     @property
     def description(self) -> str:
         """The preset's description."""
-    def __getitem__(self, key: str) -> Union[float, bool, str, None]:
+    def __getitem__(self, key: str, /) -> Union[float, bool, str, None]:
         """The value of a key (KeyError for an unknown one)."""
-    def __eq__(self, other: object) -> bool: ...
+    def __eq__(self, other: object, /) -> bool: ...
 
+@final
 class Run:
     """The result of one run: its summary, time series and events."""
 
@@ -80,6 +82,7 @@ def run(inputs_or_preset: _Preset = None, set: _Set = None) -> Run:
     """Runs a preset (default ``ariane5-frm``) or ``Inputs`` with ``set=`` overrides, off the
     GIL; Ctrl-C cancels it. InputError for bad input, RunError when the run diverges."""
 
+@final
 class Sweep:
     """The rows of a sweep, one per run in the order of the values (then model, then root)."""
 
@@ -109,6 +112,7 @@ def sweep(
     """Sweeps one numeric key over ``values`` or ``range`` (STOP included) for each root and
     model, on all cores off the GIL; Ctrl-C cancels. InputError for bad options."""
 
+@final
 class Map:
     """The fall mode over a grid of two inputs."""
 
