@@ -273,14 +273,34 @@ fn a_stale_result_is_dropped() {
 }
 
 #[test]
-fn overlays_ask_for_both_variants_and_toggle_off() {
+fn overlays_ask_for_every_variant_and_toggle_off() {
     let mut app = solved("ariane5-frm");
     press(&mut app, "b");
     assert_eq!(app.take_job().unwrap().runs.len(), 2);
     press(&mut app, "c");
     assert_eq!(app.overlay, Overlay::Models);
+    let models: Vec<_> = app
+        .take_job()
+        .unwrap()
+        .runs
+        .iter()
+        .map(|r| r.0.model)
+        .collect();
+    assert_eq!(models, tumble_core::model::ModelKind::ALL);
     press(&mut app, "c");
     assert_eq!(app.overlay, Overlay::Single);
+}
+
+#[test]
+fn m_cycles_every_model_and_back() {
+    let mut app = solved("ariane5-frm");
+    let mut seen = vec![app.inputs.run.model];
+    for _ in 0..3 {
+        press(&mut app, "m");
+        seen.push(app.inputs.run.model);
+    }
+    use tumble_core::model::ModelKind::{Direct, Planar, Reduced};
+    assert_eq!(seen, [Reduced, Direct, Planar, Reduced]);
 }
 
 #[test]
