@@ -323,3 +323,38 @@ fn the_explorer_without_a_terminal_says_so_and_writes_nothing() {
         stderr(&out)
     );
 }
+
+#[test]
+fn map_takes_a_list_of_models_and_gives_one_map_each() {
+    let base = [
+        "map",
+        "--x",
+        "initial.alpha_deg",
+        "--xs",
+        "5,85",
+        "--y",
+        "initial.alpha_rate_deg_s",
+        "--ys",
+        "1",
+    ];
+    let mut args = base.to_vec();
+    args.extend(["--models", "reduced,direct,planar", "--format", "json"]);
+    let v = json(&args);
+    let models: Vec<&str> = v
+        .as_array()
+        .expect("one entry per model")
+        .iter()
+        .map(|m| m["model"].as_str().unwrap())
+        .collect();
+    assert_eq!(models, ["reduced", "direct", "planar"]);
+    assert!(
+        v[2]["map"]["cells"]
+            .as_array()
+            .is_some_and(|c| c.len() == 2)
+    );
+    let mut args = base.to_vec();
+    args.extend(["--models", "reduced,planar", "--plot", "two.svg"]);
+    let out = tumble(&args);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(stderr(&out).contains("one model"), "{}", stderr(&out));
+}

@@ -7,7 +7,7 @@ use serde::Serialize;
 use std::fmt::Write;
 use std::path::PathBuf;
 use std::sync::atomic::AtomicBool;
-use tumble_core::model::Inputs;
+use tumble_core::model::{Inputs, ModelKind};
 use tumble_core::preset::fields::format_number;
 use tumble_core::preset::{self, Field};
 use tumble_core::report::json;
@@ -37,9 +37,12 @@ pub struct MapArgs {
     /// Its values.
     #[arg(long, value_name = "VALUES", allow_hyphen_values = true)]
     pub ys: String,
+    /// One map for each of these formulations (default: the preset's alone).
+    #[arg(long, value_name = "reduced,direct,planar")]
+    pub models: Option<String>,
     #[command(flatten)]
     pub shared: Shared,
-    /// Also draw the map to FILE.svg or FILE.png.
+    /// Also draw the map to FILE.svg or FILE.png (one model only).
     #[arg(long, value_name = "FILE")]
     pub plot: Option<PathBuf>,
 }
@@ -67,24 +70,84 @@ pub fn run(args: MapArgs) -> Result<(), CliError> {
             yf.key
         )));
     }
+    let models: Vec<ModelKind> = super::sweep::names(
+        "--models",
+        args.models.as_deref(),
+        &ModelKind::NAMES.join(", "),
+    )?;
     if let Some(path) = &args.plot {
         plot::check_path(path)?;
+        if models.len() > 1 {
+            return Err(CliError::Usage(format!(
+                "--plot {}: a figure holds one map; give one model to --models",
+                path.display()
+            )));
+        }
     }
-    let bar = progress(xs.len() * ys.len());
+    // Each model's base, validated like `--set run.model=...` (wind and damping refusals).
+    let bases: Vec<Inputs> = if models.is_empty() {
+        vec![base]
+    } else {
+        models
+            .iter()
+            .map(|&m| {
+                let mut b = base.clone();
+                b.run.model = m;
+                preset::validate(&b).map_err(CliError::Input)?;
+                Ok(b)
+            })
+            .collect::<Result<_, CliError>>()?
+    };
+    let bar = progress(bases.len() * xs.len() * ys.len());
     let control = Control {
         cancel: &AtomicBool::new(false),
         on_done: &|_| bar.inc(1),
     };
-    let grid = map::map(&base, (xf.key, &xs), (yf.key, &ys), &control)
-        .map_err(|e| sweep_error("--xs/--ys", e))?
-        .map_err(|_| CliError::Usage("the map was cancelled".into()))?;
+    let mut grids = Vec::new();
+    for b in &bases {
+        let grid = map::map(b, (xf.key, &xs), (yf.key, &ys), &control)
+            .map_err(|e| sweep_error("--xs/--ys", e))?
+            .map_err(|_| CliError::Usage("the map was cancelled".into()))?;
+        grids.push(grid);
+    }
     bar.finish_and_clear();
-    let text = match args.shared.format {
-        Format::Table => character_map(&base, (xf, yf), &grid),
-        Format::Json => json(&JsonGrid::new(&grid)),
-        Format::Csv => csv(&grid),
+    let several = args.models.is_some();
+    let text = match (args.shared.format, several) {
+        (Format::Table, _) => bases
+            .iter()
+            .zip(&grids)
+            .map(|(b, g)| character_map(b, (xf, yf), g))
+            .collect::<Vec<_>>()
+            .join("\n"),
+        (Format::Json, false) => json(&JsonGrid::new(&grids[0])),
+        (Format::Json, true) => json(
+            &bases
+                .iter()
+                .zip(&grids)
+                .map(|(b, g)| JsonModelGrid {
+                    model: b.run.model,
+                    map: JsonGrid::new(g),
+                })
+                .collect::<Vec<_>>(),
+        ),
+        (Format::Csv, false) => csv(&grids[0]),
+        (Format::Csv, true) => {
+            let mut out = String::new();
+            for (k, (b, g)) in bases.iter().zip(&grids).enumerate() {
+                for (n, line) in csv(g).lines().enumerate() {
+                    if n == 0 && k > 0 {
+                        continue;
+                    }
+                    let model = if n == 0 { "model" } else { b.run.model.name() };
+                    let _ = writeln!(out, "{model},{line}");
+                }
+            }
+            out
+        }
     };
     emit(&text, args.shared.out.as_deref())?;
+    let base = &bases[0];
+    let grid = &grids[0];
     if let Some(path) = &args.plot {
         let desc = |f: &Field| format!("{} ({}, {})", f.label, f.key, f.unit);
         plot::save(
@@ -93,26 +156,30 @@ pub fn run(args: MapArgs) -> Result<(), CliError> {
                 title: format!("{}: fall mode", base.name),
                 x_desc: desc(xf),
                 y_desc: desc(yf),
-                grid: &grid,
+                grid,
             },
         )?;
     }
-    let failed = grid.cells.iter().filter(|c| c.mode.is_err()).count();
-    match grid
-        .cells
-        .iter()
-        .find_map(|c| c.mode.as_ref().err().map(|e| (c, e)))
-    {
+    let cells = || grids.iter().flat_map(|g| g.cells.iter());
+    let failed = cells().filter(|c| c.mode.is_err()).count();
+    let total = cells().count();
+    match cells().find_map(|c| c.mode.as_ref().err().map(|e| (c, e))) {
         None => Ok(()),
         Some((c, e)) => Err(CliError::Failed(format!(
-            "{failed} of {} runs failed; the first, {} = {}, {} = {}: {e}",
-            grid.cells.len(),
+            "{failed} of {total} runs failed; the first, {} = {}, {} = {}: {e}",
             grid.x_key,
             format_number(c.x),
             grid.y_key,
             format_number(c.y)
         ))),
     }
+}
+
+/// One model's map, when `--models` asks for several.
+#[derive(Serialize)]
+struct JsonModelGrid<'a> {
+    model: ModelKind,
+    map: JsonGrid<'a>,
 }
 
 fn symbol(cell: &Cell) -> char {
@@ -135,7 +202,7 @@ fn character_map(base: &Inputs, (xf, yf): (&Field, &Field), g: &Grid) -> String 
     let labels: Vec<String> = g.ys.iter().map(|&y| format_number(y)).collect();
     let w = labels.iter().map(String::len).max().unwrap_or(0);
     let mut out = format!(
-        "{}: fall mode over {} ({}) × {} ({}); model {}, root {}\n\
+        "{}: fall mode over {} ({}) × {} ({}); model {}{}\n\
          o OM   # FRM   > FRM->OM   < OM->FRM   ? undetermined   x run failed\n\
          | and - : the boundary a pendulum in 2α predicts from the initial state\n\n{} ({})\n",
         base.name,
@@ -143,8 +210,12 @@ fn character_map(base: &Inputs, (xf, yf): (&Field, &Field), g: &Grid) -> String 
         xf.key,
         yf.label,
         yf.key,
-        tumble_core::report::name(&base.run.model),
-        tumble_core::report::name(&base.run.root),
+        base.run.model.name(),
+        if base.run.model.has_root() {
+            format!(", root {}", tumble_core::report::name(&base.run.root))
+        } else {
+            String::new()
+        },
         yf.key,
         yf.unit,
     );

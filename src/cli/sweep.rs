@@ -56,7 +56,7 @@ pub fn sweep_error(flag: &str, e: SweepError) -> CliError {
 }
 
 /// A comma-separated list of serde names (`plus,minus`, `reduced,direct`).
-fn names<T: serde::de::DeserializeOwned>(
+pub(super) fn names<T: serde::de::DeserializeOwned>(
     flag: &str,
     text: Option<&str>,
     allowed: &str,
