@@ -38,7 +38,9 @@ impl Overlay {
         }
     }
 
-    /// Each variant's inputs: the current ones with the overlay's setting changed.
+    /// Each variant's inputs: the current ones with the overlay's setting changed. A model
+    /// with no place for wind or pitch damping runs without them, as it would be refused
+    /// with them, so that `c` still compares the models.
     pub fn runs(self, inputs: &Inputs) -> Vec<(Variant, Inputs)> {
         self.variants(inputs)
             .into_iter()
@@ -46,6 +48,14 @@ impl Overlay {
                 let mut i = inputs.clone();
                 i.run.model = v.model;
                 i.run.root = v.root;
+                if v.model != inputs.run.model {
+                    if !v.model.has_wind() {
+                        i.wind = Default::default();
+                    }
+                    if !v.model.has_damping() {
+                        i.rocket.pitch_damping = 0.0;
+                    }
+                }
                 (v, i)
             })
             .collect()
@@ -62,6 +72,30 @@ impl Overlay {
             Overlay::Single => format!("{model}, {root}"),
             Overlay::Roots => root.into(),
             Overlay::Models => model.into(),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn models_without_wind_or_damping_run_without_them_in_the_overlay() {
+        let mut inputs = Inputs::default();
+        inputs.run.model = ModelKind::Planar;
+        inputs.wind.speed_m_s = 10.0;
+        inputs.rocket.pitch_damping = -3.0;
+        let runs = Overlay::Models.runs(&inputs);
+        for (v, i) in &runs {
+            assert!(tumble_core::preset::validate(i).is_ok(), "{:?}", v.model);
+            assert_eq!(i.wind.speed_m_s != 0.0, v.model.has_wind(), "{:?}", v.model);
+            assert_eq!(
+                i.rocket.pitch_damping != 0.0,
+                v.model.has_damping(),
+                "{:?}",
+                v.model
+            );
         }
     }
 }
