@@ -2,6 +2,7 @@
 
 mod error;
 pub mod fields;
+mod rules;
 
 pub use error::InputError;
 pub use fields::{FIELDS, Field, validate};
