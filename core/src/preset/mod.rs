@@ -3,6 +3,7 @@
 mod error;
 pub mod fields;
 mod read;
+mod rules;
 
 pub use error::InputError;
 pub use fields::{FIELDS, Field, validate};
