@@ -8,7 +8,7 @@ use super::variant::{Overlay, Variant};
 use super::worker::{Job, Solved};
 use std::path::PathBuf;
 use std::time::Duration;
-use tumble_core::model::Inputs;
+use tumble_core::model::{Inputs, ModelKind};
 use tumble_core::preset::fields::{self, Field, Kind, Section};
 use tumble_core::preset::{InputError, validate};
 use tumble_core::sim::Run;
@@ -23,6 +23,23 @@ pub fn section_title(s: Section) -> &'static str {
         Section::Rocket => "Rocket",
         Section::Initial => "Initial conditions",
         Section::Run => "Run settings",
+    }
+}
+
+/// Only the reduced model solves for α‴ and so has two roots to choose from.
+pub fn model_has_root(model: ModelKind) -> bool {
+    model == ModelKind::Reduced
+}
+
+/// Words that unset an optional number, as the pane shows it (`auto …`) or left empty,
+/// become the `default` the preset table takes.
+fn unset_words(key: &str, text: &str) -> String {
+    let optional = fields::find(key).is_ok_and(|f| matches!(f.kind, Kind::OptionalNumber { .. }));
+    let t = text.trim();
+    if optional && (t.is_empty() || t == "auto" || t.starts_with("auto ")) {
+        "default".into()
+    } else {
+        text.to_string()
     }
 }
 
@@ -75,7 +92,9 @@ pub struct App {
     pub inputs: Inputs,
     /// The preset name or path the inputs came from.
     pub source: String,
-    undo: Vec<Inputs>,
+    /// Earlier inputs with the name they came from, so that undoing a preset load also
+    /// gives the header its old name back.
+    undo: Vec<(Inputs, String)>,
     pub pane: usize,
     pub cursor: [usize; 3],
     pub mode: Mode,
@@ -156,7 +175,7 @@ impl App {
     /// Sets one key from typed text, or refuses it with the rule it broke.
     pub fn set_field(&mut self, key: &str, text: &str) -> Result<(), InputError> {
         let mut candidate = self.inputs.clone();
-        fields::set(&mut candidate, key, text)?;
+        fields::set(&mut candidate, key, &unset_words(key, text))?;
         validate(&candidate)?;
         self.replace_inputs(candidate);
         if let Ok(field) = fields::find(key) {
@@ -211,8 +230,9 @@ impl App {
 
     pub fn undo(&mut self) {
         match self.undo.pop() {
-            Some(previous) => {
+            Some((previous, source)) => {
                 self.inputs = previous;
+                self.source = source;
                 self.request_solve();
                 self.say("undone");
             }
@@ -226,7 +246,7 @@ impl App {
             return;
         }
         let old = std::mem::replace(&mut self.inputs, inputs);
-        self.undo.push(old);
+        self.undo.push((old, self.source.clone()));
         if self.undo.len() > UNDO_DEPTH {
             self.undo.remove(0);
         }
@@ -238,6 +258,11 @@ impl App {
         let now = fields::display(&self.inputs, key).unwrap_or_default();
         let i = choices.iter().position(|c| *c == now).unwrap_or(0) as i32;
         choices[(i + steps).rem_euclid(choices.len() as i32) as usize].to_string()
+    }
+
+    /// Whether the current model has a root of α‴ to choose: only the reduced one does.
+    pub fn has_root(&self) -> bool {
+        model_has_root(self.inputs.run.model)
     }
 
     /// `r` and `m`: the next choice of a key, wherever the cursor is.

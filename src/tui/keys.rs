@@ -68,6 +68,8 @@ fn normal(app: &mut App, key: KeyEvent) {
         KeyCode::PageDown => app.nudge(-1, BIG_NUDGE),
         KeyCode::Char('u') => app.undo(),
         KeyCode::Char('w') => sweep::start(app),
+        KeyCode::Char('r') if !app.has_root() => no_root(app, "r"),
+        KeyCode::Char('b') if !app.has_root() && app.overlay != Overlay::Roots => no_root(app, "b"),
         KeyCode::Char('r') => app.cycle("run.root"),
         KeyCode::Char('m') => app.cycle("run.model"),
         KeyCode::Char('b') => app.toggle_overlay(Overlay::Roots),
@@ -128,10 +130,19 @@ fn scrub(app: &mut App, seconds: f64) {
         .scrub(seconds, run);
 }
 
+/// `r` and `b` on a model without a root of α‴ would solve the same run twice.
+fn no_root(app: &mut App, key: &str) {
+    let model = fields::display(&app.inputs, "run.model").unwrap_or_default();
+    app.complain(format!(
+        "{key}: model {model} has no root of α‴ to choose (only reduced has one; m changes the model)"
+    ));
+}
+
+/// Any of the keys that open or leave help closes it; `q` too, rather than quitting from
+/// under a reader (Ctrl-C still quits).
 fn help(app: &mut App, key: KeyEvent) {
     match key.code {
-        KeyCode::Char('q') => app.quit = true,
-        KeyCode::Esc | KeyCode::Char('?') | KeyCode::Enter => {}
+        KeyCode::Esc | KeyCode::Char('?' | 'q') | KeyCode::Enter => {}
         _ => app.mode = Mode::Help,
     }
 }
@@ -140,7 +151,7 @@ fn begin_edit(app: &mut App) {
     let field = app.selected_field();
     let text = match field.kind {
         Kind::OptionalNumber { .. } if fields::number(&app.inputs, field.key).is_none() => {
-            "default".to_string()
+            "auto".to_string()
         }
         _ => fields::display(&app.inputs, field.key).unwrap_or_default(),
     };

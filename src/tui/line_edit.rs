@@ -24,6 +24,24 @@ impl LineEdit {
         self.cursor
     }
 
+    /// What `width` cells show of the line, scrolled to keep the cursor in view: the text
+    /// before the cursor, the character under it (a space at the end) and the text after.
+    pub fn window(&self, width: usize) -> (String, String, String) {
+        let width = width.max(1);
+        let start = (self.cursor + 1).saturating_sub(width);
+        let end = (start + width).min(self.chars.len() + 1);
+        let before = self.chars[start..self.cursor].iter().collect();
+        let under = self
+            .chars
+            .get(self.cursor)
+            .map_or(" ".into(), |c| c.to_string());
+        let after = self
+            .chars
+            .get(self.cursor + 1..end.max(self.cursor + 1).min(self.chars.len()))
+            .map_or(String::new(), |s| s.iter().collect());
+        (before, under, after)
+    }
+
     /// Applies an editing key; returns false for keys it does not handle.
     pub fn handle(&mut self, key: KeyEvent) -> bool {
         let ctrl = key.modifiers.contains(KeyModifiers::CONTROL);
@@ -75,5 +93,17 @@ mod tests {
         e.handle(key(KeyCode::Delete));
         assert_eq!(e.text(), "5");
         assert!(!e.handle(key(KeyCode::Enter)));
+    }
+
+    #[test]
+    fn a_long_line_scrolls_to_keep_the_cursor_in_view() {
+        let mut e = LineEdit::new("abcdefghij");
+        assert_eq!(e.window(4), ("hij".into(), " ".into(), String::new()));
+        e.handle(key(KeyCode::Home));
+        assert_eq!(e.window(4), (String::new(), "a".into(), "bcd".into()));
+        assert_eq!(
+            e.window(20),
+            (String::new(), "a".into(), "bcdefghij".into())
+        );
     }
 }

@@ -131,8 +131,12 @@ pub fn run_loop<B: Backend>(
             Some(Event::Solved(solved)) => {
                 app.accept(solved);
             }
-            Some(Event::SweepProgress { generation, done }) => {
-                app.sweep.progress(generation, done);
+            Some(Event::SweepRow {
+                generation,
+                row,
+                outcome,
+            }) => {
+                app.sweep.row(generation, row, *outcome);
             }
             Some(Event::Swept(swept)) => {
                 app.sweep.accept(swept);

@@ -43,10 +43,12 @@ pub struct SweepView {
     /// The inputs swept around: every row is these with the field set to its value.
     pub base: Inputs,
     pub values: Vec<f64>,
-    /// Runs finished so far, while the sweep runs.
+    /// Runs finished so far.
     pub done: usize,
-    /// One outcome per value, once the sweep has finished.
-    pub rows: Option<Vec<Result<Run, String>>>,
+    /// One outcome per value, filled in as the runs finish.
+    pub rows: Vec<Option<Result<Run, String>>>,
+    /// Every run has finished (or the sweep failed as a whole).
+    pub finished: bool,
     /// Why the sweep as a whole failed (the solver panicked), if it did.
     pub failure: Option<String>,
     pub elapsed: Duration,
@@ -63,11 +65,11 @@ impl Drop for SweepView {
 
 impl SweepView {
     pub fn running(&self) -> bool {
-        self.rows.is_none() && self.failure.is_none()
+        !self.finished && self.failure.is_none()
     }
 
     pub fn outcome(&self, row: usize) -> Option<&Result<Run, String>> {
-        self.rows.as_ref()?.get(row)
+        self.rows.get(row)?.as_ref()
     }
 
     /// Whether `inputs` are the base with at most the swept field changed: then every row
@@ -105,12 +107,14 @@ impl Sweeps {
         self.view = None;
     }
 
-    /// Counts finished runs of the current sweep; false for any other generation.
-    pub fn progress(&mut self, generation: u64, done: usize) -> bool {
+    /// Shows one finished run of the current sweep; false for any other generation.
+    pub fn row(&mut self, generation: u64, row: usize, outcome: Result<Run, String>) -> bool {
         match &mut self.view {
-            Some(v) if v.generation == generation && v.running() => {
-                // Runs finish on several threads, so their reports may come out of order.
-                v.done = v.done.max(done);
+            Some(v) if v.generation == generation && v.running() && row < v.rows.len() => {
+                if v.rows[row].is_none() {
+                    v.done += 1;
+                }
+                v.rows[row] = Some(outcome);
                 true
             }
             _ => false,
@@ -122,9 +126,10 @@ impl Sweeps {
         match &mut self.view {
             Some(v) if v.generation == swept.generation && v.running() => {
                 match swept.rows {
-                    Ok(rows) => v.rows = Some(rows),
+                    Ok(rows) => v.rows = rows.into_iter().map(Some).collect(),
                     Err(e) => v.failure = Some(e),
                 }
+                v.finished = true;
                 v.done = v.values.len();
                 v.elapsed = swept.elapsed;
                 true
@@ -165,9 +170,10 @@ pub fn start(app: &mut App) {
         field,
         base: app.inputs.clone(),
         selected: values.iter().position(|&x| x == v).unwrap_or(0),
+        rows: vec![None; values.len()],
         values,
         done: 0,
-        rows: None,
+        finished: false,
         failure: None,
         elapsed: Duration::ZERO,
         cancel,

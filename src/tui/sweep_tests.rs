@@ -12,7 +12,7 @@ use tumble_core::sweep::with_value;
 /// Runs the pending sweep here, as the pool would; `None` if it was not the one shown.
 fn run_sweep(app: &mut App) -> Swept {
     let job = app.sweep.take_job().expect("a sweep is pending");
-    let mut swept = sweep_job(&job, &|_| {}).expect("not cancelled");
+    let mut swept = sweep_job(&job, &|_, _| {}).expect("not cancelled");
     swept.elapsed = SOLVE_TIME;
     swept
 }
@@ -34,10 +34,18 @@ fn alpha_swept() -> App {
 fn kinds(app: &App) -> Vec<String> {
     let view = app.sweep.view.as_ref().unwrap();
     view.rows
-        .as_ref()
-        .unwrap()
         .iter()
-        .map(|r| r.as_ref().unwrap().summary.mode.kind.label().to_string())
+        .map(|r| {
+            r.as_ref()
+                .unwrap()
+                .as_ref()
+                .unwrap()
+                .summary
+                .mode
+                .kind
+                .label()
+                .to_string()
+        })
         .collect()
 }
 
@@ -63,13 +71,29 @@ fn screen_sweep_in_progress() {
     select(&mut app, "rocket.mass_kg");
     press(&mut app, "w");
     let generation = app.sweep.view.as_ref().unwrap().generation;
-    assert!(app.sweep.progress(generation, 7));
+    // The pool's runs, handed over one by one as they finish, out of order.
+    let job = app.sweep.take_job().unwrap();
+    let finished: Vec<(usize, Result<tumble_core::sim::Run, String>)> = [6, 0, 3, 1, 2, 5, 4]
+        .into_iter()
+        .map(|i| {
+            (
+                i,
+                tumble_core::run(&job.runs[i], &job.cancel).map_err(|e| e.to_string()),
+            )
+        })
+        .collect();
+    for (i, outcome) in finished {
+        assert!(app.sweep.row(generation, i, outcome));
+    }
+    let other = tumble_core::run(&job.runs[8], &job.cancel).map_err(|e| e.to_string());
     assert!(
-        !app.sweep.progress(generation + 1, 9),
-        "another sweep's progress"
+        !app.sweep.row(generation + 1, 8, other),
+        "another sweep's row"
     );
     let text = screen(&app, 80, 24);
     assert!(text.contains("sweeping rocket.mass_kg… 7/11"), "{text}");
+    let view = app.sweep.view.as_ref().unwrap();
+    assert!(view.outcome(4).is_some() && view.outcome(8).is_none());
     insta::assert_snapshot!(text);
 }
 
@@ -189,7 +213,7 @@ fn a_sweep_superseded_by_an_edit_is_dropped() {
             cancel: Default::default(),
             ..job
         },
-        &|_| {},
+        &|_, _| {},
     );
     assert!(!app.sweep.accept(late.unwrap()), "its results never appear");
     assert!(app.sweep.view.is_none());
@@ -224,9 +248,35 @@ fn other_keys_in_the_sweep_say_how_to_leave_it() {
 fn a_failed_run_is_a_row_with_its_error() {
     let mut app = alpha_swept();
     let view = app.sweep.view.as_mut().unwrap();
-    view.rows.as_mut().unwrap()[3] = Err("the run diverged at t = 12.000 s".into());
+    view.rows[3] = Some(Err("the run diverged at t = 12.000 s".into()));
     view.selected = 3;
     let text = screen(&app, 120, 40);
     assert!(text.contains("✗ failed"), "{text}");
     assert!(text.contains("the run diverged at t = 12.000 s"), "{text}");
+}
+
+/// The column where `word` starts on the first line that has it.
+fn column_of(text: &str, word: &str) -> Option<usize> {
+    text.lines()
+        .find_map(|l| l.find(word).map(|i| l[..i].chars().count()))
+}
+
+#[test]
+fn the_columns_stay_put_as_the_current_value_mark_moves() {
+    let mut app = solved("ariane5-frm");
+    select(&mut app, "rocket.mass_kg");
+    press(&mut app, "w");
+    finish_sweep(&mut app);
+    let before = screen(&app, 120, 40);
+    handle(&mut app, key(KeyCode::End));
+    handle(&mut app, key(KeyCode::Enter));
+    let after = screen(&app, 120, 40);
+    assert_ne!(before, after, "the mark moved");
+    for word in ["mode", "period"] {
+        assert_eq!(
+            column_of(&before, word),
+            column_of(&after, word),
+            "{word}\n{before}\n{after}"
+        );
+    }
 }

@@ -6,12 +6,11 @@ use super::event::Event;
 use super::worker::{self, panic_text};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::Arc;
-use std::sync::atomic::AtomicBool;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::Sender;
 use std::time::{Duration, Instant};
 use tumble_core::model::Inputs;
 use tumble_core::sim::Run;
-use tumble_core::sweep::{self, Control};
 
 /// The runs of one sweep, one per value, in the order of the values.
 #[derive(Debug, Clone)]
@@ -30,28 +29,36 @@ pub struct Swept {
     pub elapsed: Duration,
 }
 
-/// Runs `job`, calling `progress` with the number of runs finished so far; `None` once
-/// cancelled.
-pub fn sweep_job(job: &SweepJob, progress: &(dyn Fn(usize) + Sync)) -> Option<Swept> {
+/// Runs `job` on the current pool, handing each row to `on_row` as it finishes (so the
+/// table fills in); `None` once cancelled. A run that panics is a failed row.
+pub fn sweep_job(
+    job: &SweepJob,
+    on_row: &(dyn Fn(usize, &Result<Run, String>) + Sync),
+) -> Option<Swept> {
+    use rayon::prelude::*;
     let start = Instant::now();
-    let control = Control {
-        cancel: &job.cancel,
-        on_done: progress,
-    };
-    let outcome = catch_unwind(AssertUnwindSafe(|| {
-        sweep::run_all(&job.runs, &control, |run| run)
-    }));
-    let rows = match outcome {
-        Ok(Err(sweep::Cancelled)) => return None,
-        Ok(Ok(rows)) => Ok(rows
-            .into_iter()
-            .map(|r| r.map_err(|e| e.to_string()))
-            .collect()),
-        Err(payload) => Err(format!("the solver panicked: {}", panic_text(&*payload))),
-    };
+    let rows: Vec<Result<Run, String>> = job
+        .runs
+        .par_iter()
+        .enumerate()
+        .map(|(i, inputs)| {
+            let outcome = catch_unwind(AssertUnwindSafe(|| tumble_core::run(inputs, &job.cancel)));
+            let row = match outcome {
+                Ok(r) => r.map_err(|e| e.to_string()),
+                Err(payload) => Err(format!("the solver panicked: {}", panic_text(&*payload))),
+            };
+            if !job.cancel.load(Ordering::Relaxed) {
+                on_row(i, &row);
+            }
+            row
+        })
+        .collect();
+    if job.cancel.load(Ordering::Relaxed) {
+        return None;
+    }
     Some(Swept {
         generation: job.generation,
-        rows,
+        rows: Ok(rows),
         elapsed: start.elapsed(),
     })
 }
@@ -76,10 +83,14 @@ impl Sweeper {
         let events = self.events.clone();
         self.pool.spawn(move || {
             let generation = job.generation;
-            let progress = |done| {
-                let _ = events.send(Event::SweepProgress { generation, done });
+            let on_row = |row, outcome: &Result<Run, String>| {
+                let _ = events.send(Event::SweepRow {
+                    generation,
+                    row,
+                    outcome: Box::new(outcome.clone()),
+                });
             };
-            if let Some(swept) = sweep_job(&job, &progress) {
+            if let Some(swept) = sweep_job(&job, &on_row) {
                 let _ = events.send(Event::Swept(swept));
             }
         });
@@ -104,7 +115,7 @@ mod tests {
         let mut bad = Inputs::default();
         bad.rocket.mass_kg = -1.0;
         let count = AtomicUsize::new(0);
-        let swept = sweep_job(&job(vec![Inputs::default(), bad]), &|_| {
+        let swept = sweep_job(&job(vec![Inputs::default(), bad]), &|_, _| {
             count.fetch_add(1, Ordering::SeqCst);
         })
         .unwrap();
@@ -119,6 +130,6 @@ mod tests {
     fn a_raised_flag_gives_no_result() {
         let job = job(vec![Inputs::default()]);
         job.cancel.store(true, Ordering::SeqCst);
-        assert!(sweep_job(&job, &|_| {}).is_none());
+        assert!(sweep_job(&job, &|_, _| {}).is_none());
     }
 }

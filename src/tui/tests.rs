@@ -438,3 +438,149 @@ fn the_real_loop_runs_on_a_test_backend_until_q() {
     assert_eq!(app.overlay, Overlay::Roots);
     assert!(terminal.backend().to_string().contains("ariane5-om"));
 }
+
+#[test]
+fn undoing_a_preset_load_gives_the_header_its_old_name_back() {
+    let mut app = solved("ariane5-frm");
+    super::keys::open_preset(&mut app, "ariane5-om");
+    assert_eq!(app.source, "ariane5-om");
+    press(&mut app, "u");
+    assert_eq!(app.source, "ariane5-frm");
+    assert_eq!(app.inputs.initial.alpha_deg, 85.0);
+    let header = screen(&app, 120, 40).lines().next().unwrap().to_string();
+    assert!(header.contains("ariane5-frm"), "{header}");
+}
+
+#[test]
+fn r_and_b_refuse_a_model_without_a_root() {
+    let mut app = solved("ariane5-frm");
+    app.set_field("run.model", "direct").unwrap();
+    let generation = app.generation;
+    press(&mut app, "r");
+    assert_eq!(app.inputs.run.root, tumble_core::model::Root::Plus);
+    assert!(app.status.clone().unwrap().error);
+    assert!(app.status.clone().unwrap().text.contains("no root"));
+    press(&mut app, "b");
+    assert_eq!(app.overlay, Overlay::Single);
+    assert_eq!(app.generation, generation, "nothing new to solve");
+    let header = screen(&app, 120, 40).lines().next().unwrap().to_string();
+    assert!(!header.contains("root"), "{header}");
+}
+
+#[test]
+fn inertia_goes_back_to_auto_by_typing_auto_or_nothing() {
+    let mut app = solved("ariane5-frm");
+    edit(&mut app, "rocket.inertia_kg_m2", "2e8");
+    assert_eq!(app.inputs.rocket.inertia_kg_m2, Some(2e8));
+    edit(&mut app, "rocket.inertia_kg_m2", "auto");
+    assert_eq!(app.inputs.rocket.inertia_kg_m2, None, "{:?}", app.status);
+    edit(&mut app, "rocket.inertia_kg_m2", "3e8");
+    edit(&mut app, "rocket.inertia_kg_m2", "");
+    assert_eq!(app.inputs.rocket.inertia_kg_m2, None, "{:?}", app.status);
+    // What Enter puts in the editor for an unset value is accepted back as it is.
+    edit(&mut app, "rocket.inertia_kg_m2", "3e8");
+    app.set_field("rocket.inertia_kg_m2", "default").unwrap();
+    select(&mut app, "rocket.inertia_kg_m2");
+    handle(&mut app, key(KeyCode::Enter));
+    handle(&mut app, key(KeyCode::Enter));
+    assert_eq!(app.inputs.rocket.inertia_kg_m2, None);
+    assert!(!app.status.clone().unwrap().error);
+}
+
+/// A failed run with a reason far longer than the summary pane is wide.
+fn failed_long(app: &mut App) -> String {
+    let why = "the run diverged at t = 12.000 s: the step size fell below 1e-12 s while \
+               alpha grew past 1e6 rad, so the integrator gave up (try a smaller rtol)";
+    press(app, "+");
+    let job = app.take_job().unwrap();
+    app.accept(Solved {
+        generation: job.generation,
+        outcomes: vec![(job.runs[0].0, Err(why.into()))],
+        elapsed: SOLVE_TIME,
+    });
+    why.to_string()
+}
+
+#[test]
+fn a_failed_runs_reason_is_shown_whole_in_help() {
+    let mut app = solved("ariane5-frm");
+    let why = failed_long(&mut app);
+    press(&mut app, "?");
+    let wanted = why.split_whitespace().collect::<Vec<_>>().join(" ");
+    for (w, h) in [(80, 24), (120, 40)] {
+        let text = screen(&app, w, h);
+        let lines: Vec<Vec<char>> = text.lines().map(|l| l.chars().collect()).collect();
+        // The help's notes start at the column of the failure's first line.
+        let (row, col) = lines
+            .iter()
+            .enumerate()
+            .find_map(|(r, l)| {
+                let s: String = l.iter().collect();
+                s.find("✗ The last run failed")
+                    .map(|i| (r, s[..i].chars().count()))
+            })
+            .expect("the failure is in the help");
+        let inner: Vec<String> = lines[row..]
+            .iter()
+            .map(|l| {
+                l[col..]
+                    .iter()
+                    .take_while(|c| **c != '│')
+                    .collect::<String>()
+            })
+            .collect();
+        let words = inner
+            .join(" ")
+            .split_whitespace()
+            .collect::<Vec<_>>()
+            .join(" ");
+        assert!(words.contains(&wanted), "{text}");
+    }
+}
+
+#[test]
+fn editing_a_long_text_field_scrolls_to_the_cursor() {
+    let mut app = solved("ariane5-frm");
+    select(&mut app, "name");
+    handle(&mut app, key(KeyCode::Enter));
+    press(&mut app, "-a-very-long-name-for-this-run-END");
+    let text = screen(&app, 80, 24);
+    assert!(text.contains("run-END"), "{text}");
+    handle(&mut app, key(KeyCode::Enter));
+    press(&mut app, "s");
+    handle(
+        &mut app,
+        KeyEvent::new(KeyCode::Char('u'), KeyModifiers::CONTROL),
+    );
+    press(&mut app, &"x/".repeat(60));
+    press(&mut app, "TAIL");
+    let text = screen(&app, 80, 24);
+    assert!(text.contains("TAIL"), "{text}");
+}
+
+#[test]
+fn nudged_numbers_stay_exact_in_a_saved_preset_and_short_on_screen() {
+    let mut app = solved("ariane5-frm");
+    select(&mut app, "rocket.mass_kg");
+    app.set_field("rocket.mass_kg", "780000").unwrap();
+    press(&mut app, "+");
+    assert_eq!(app.inputs.rocket.mass_kg, 858000.0);
+    let toml = tumble_core::preset::to_toml(&app.inputs);
+    assert!(toml.contains("858000"), "{toml}");
+    assert!(!toml.contains("858000.0000"), "{toml}");
+    let text = screen(&app, 120, 40);
+    assert!(text.contains("858000 kg"), "{text}");
+    assert!(!text.contains("8.58e5"), "{text}");
+}
+
+#[test]
+fn q_inside_help_closes_help_and_does_not_quit() {
+    let mut app = solved("ariane5-frm");
+    press(&mut app, "?");
+    assert_eq!(app.mode, Mode::Help);
+    press(&mut app, "q");
+    assert!(!app.quit);
+    assert_eq!(app.mode, Mode::Normal);
+    press(&mut app, "q");
+    assert!(app.quit);
+}

@@ -16,6 +16,11 @@ pub fn title(frame: &mut Frame, area: Rect, app: &App, look: Look) {
         crate::tui::variant::Overlay::Roots => " · both roots".into(),
         crate::tui::variant::Overlay::Models => " · both models".into(),
     };
+    let root = if app.has_root() {
+        format!(" · root {}", show("run.root"))
+    } else {
+        String::new()
+    };
     let mut spans = vec![
         Span::styled(
             " tumble ",
@@ -25,10 +30,9 @@ pub fn title(frame: &mut Frame, area: Rect, app: &App, look: Look) {
                 .add_modifier(Modifier::BOLD),
         ),
         Span::raw(format!(
-            " {} · {} · root {} · {}{overlay} ",
+            " {} · {}{root} · {}{overlay} ",
             app.source,
             show("run.model"),
-            show("run.root"),
             show("run.solver"),
         )),
     ];

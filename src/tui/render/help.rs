@@ -1,6 +1,7 @@
 //! The help overlay: every key, and what the numbers mean.
 
 use super::look::Look;
+use crate::tui::app::App;
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::{Color, Style};
@@ -71,7 +72,7 @@ fn key_lines(look: Look, keys: &[(&str, &str)]) -> Vec<Line<'static>> {
         .collect()
 }
 
-pub fn render(frame: &mut Frame, area: Rect, look: Look) {
+pub fn render(frame: &mut Frame, area: Rect, app: &App, look: Look) {
     let width = area.width.saturating_sub(2).min(96);
     let two_columns = width >= 72;
     let split = KEYS
@@ -84,14 +85,31 @@ pub fn render(frame: &mut Frame, area: Rect, look: Look) {
         vec![KEYS]
     };
     let key_rows = columns.iter().map(|c| c.len()).max().unwrap_or(0) as u16;
-    let notes: Vec<Line> = NOTES
+    // A failed run's reason, whole: the summary pane has room for its start only.
+    let failure = app
+        .failure
+        .as_ref()
+        .map(|why| format!("{} {why}", look.t("✗ The last run failed:")));
+    let texts: Vec<String> = failure
+        .into_iter()
+        .chain(NOTES.iter().map(|n| look.t(n).into_owned()))
+        .collect();
+    let notes: Vec<Line> = texts
         .iter()
-        .map(|n| Line::from(look.t(n).into_owned()))
+        .enumerate()
+        .map(|(i, n)| {
+            let line = Line::from(n.clone());
+            if i == 0 && app.failure.is_some() {
+                line.style(Style::default().fg(Color::Red))
+            } else {
+                line
+            }
+        })
         .collect();
     let note_width = width.saturating_sub(2).max(1);
-    let note_rows = NOTES
+    let note_rows = texts
         .iter()
-        .map(|n| (look.t(n).chars().count() as u16).div_ceil(note_width))
+        .map(|n| (n.chars().count() as u16).div_ceil(note_width))
         .sum::<u16>()
         // Words wrap before the edge: a line of slack.
         + 1;

@@ -45,7 +45,7 @@ pub fn draw(frame: &mut Frame, app: &App) {
         }
         bars::status(frame, areas.status, app, look);
         match &app.mode {
-            Mode::Help => help::render(frame, area, look),
+            Mode::Help => help::render(frame, area, app, look),
             Mode::Normal | Mode::Edit { .. } => {}
             other => popup::render(frame, area, other, look),
         }

@@ -53,7 +53,8 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, look: Look, pane: usize)
                 Mode::Edit { key, line } if selected && *key == field.key => Some(line),
                 _ => None,
             };
-            row(app, look, field, label_width, selected, editing)
+            let room = (inner.width as usize).saturating_sub(label_width + 1);
+            row(app, look, field, (label_width, room), selected, editing)
         })
         .collect();
     frame.render_widget(Paragraph::new(lines), inner);
@@ -63,14 +64,14 @@ fn row<'a>(
     app: &App,
     look: Look,
     field: &Field,
-    label_width: usize,
+    (label_width, room): (usize, usize),
     selected: bool,
     editing: Option<&LineEdit>,
 ) -> Line<'a> {
     let label = fit(&look.t(field.label), label_width);
     let mut spans = vec![Span::raw(format!("{label:<label_width$} "))];
     match editing {
-        Some(line) => spans.extend(edit_spans(line)),
+        Some(line) => spans.extend(edit_spans(line, room)),
         None => {
             spans.push(Span::raw(value_text(app, field)));
             if !field.unit.is_empty() {
@@ -97,14 +98,9 @@ fn fit(text: &str, width: usize) -> String {
     }
 }
 
-fn edit_spans<'a>(line: &LineEdit) -> Vec<Span<'a>> {
-    let chars: Vec<char> = line.text().chars().collect();
-    let at = line.cursor();
-    let before: String = chars[..at].iter().collect();
-    let under: String = chars.get(at).map_or(" ".into(), |c| c.to_string());
-    let after: String = chars
-        .get(at + 1..)
-        .map_or(String::new(), |s| s.iter().collect());
+/// The text being edited, scrolled so that the cursor stays inside `room` cells.
+fn edit_spans<'a>(line: &LineEdit, room: usize) -> Vec<Span<'a>> {
+    let (before, under, after) = line.window(room);
     let box_style = Style::default().fg(Color::Black).bg(Color::Yellow);
     vec![
         Span::styled(before, box_style),

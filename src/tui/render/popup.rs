@@ -20,11 +20,16 @@ pub fn render(frame: &mut Frame, area: Rect, mode: &Mode, look: Look) {
             prompt_lines(
                 "Name or path (a bare name goes to ./presets/NAME.toml):",
                 line,
+                prompt_room(area),
             ),
         ),
         Mode::ExportAs(line) => (
             "Export CSV · Enter writes, Esc cancels",
-            prompt_lines("File (the time series of the first run shown):", line),
+            prompt_lines(
+                "File (the time series of the first run shown):",
+                line,
+                prompt_room(area),
+            ),
         ),
         Mode::Overwrite { path, .. } => (
             "File exists",
@@ -41,7 +46,7 @@ pub fn render(frame: &mut Frame, area: Rect, mode: &Mode, look: Look) {
         ),
         _ => return,
     };
-    let width = area.width.saturating_sub(4).min(64);
+    let width = popup_width(area);
     let height = (lines.len() as u16 + 2).min(area.height);
     let title = format!(" {} ", look.t(title));
     let (popup, block) = open_box(
@@ -98,12 +103,17 @@ fn preset_lines(items: &[String], selected: usize) -> Vec<Line<'static>> {
         .collect()
 }
 
-fn prompt_lines(question: &str, line: &LineEdit) -> Vec<Line<'static>> {
-    let text = line.text();
-    let at = line.cursor();
-    let before: String = text.chars().take(at).collect();
-    let under: String = text.chars().nth(at).map_or(" ".into(), |c| c.to_string());
-    let after: String = text.chars().skip(at + 1).collect();
+fn popup_width(area: Rect) -> u16 {
+    area.width.saturating_sub(4).min(64)
+}
+
+/// Cells for the typed text: the popup less its border and the `> ` before the text.
+fn prompt_room(area: Rect) -> usize {
+    usize::from(popup_width(area)).saturating_sub(4)
+}
+
+fn prompt_lines(question: &str, line: &LineEdit, room: usize) -> Vec<Line<'static>> {
+    let (before, under, after) = line.window(room);
     vec![
         Line::from(question.to_string()),
         Line::from(vec![

@@ -127,7 +127,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, look: Look) {
     if let Some(message) = &app.failure {
         let text = Line::from(vec![
             Span::styled(
-                look.t("✗ run failed: ").into_owned(),
+                look.t("✗ run failed (? shows why in full): ").into_owned(),
                 Style::default().fg(Color::Red).add_modifier(Modifier::BOLD),
             ),
             Span::styled(

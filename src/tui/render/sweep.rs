@@ -104,10 +104,13 @@ fn table(frame: &mut Frame, area: Rect, app: &App, view: &SweepView, look: Look)
             .max()
             .unwrap_or(0)
     };
-    let value_width = value_header
+    // Room for the mark on every row, so that the columns stay put as the mark moves.
+    let mark_width = width(&look.t(CURRENT_MARK));
+    let value_width = view
+        .values
         .iter()
-        .chain(&values)
-        .map(|s| width(s))
+        .map(|&v| width(&compact(v)) + mark_width)
+        .chain(value_header.iter().map(|s| width(s)))
         .max()
         .unwrap_or(0);
     let room = area.width.saturating_sub(2 + width(&look.t(SELECTED_MARK)));
