@@ -162,6 +162,22 @@ fn the_explorer_solves_overlays_edits_sweeps_and_quits_cleanly() {
     let alpha = screen.lines().find(|l| l.contains("angle of attack"));
     assert!(alpha.is_some_and(|l| l.contains(" 81 deg")), "{screen}");
 
+    // o pins this run; it stays, dimmed, while another preset is opened.
+    tmux.keys(&["o"]);
+    tmux.wait_for("pinned (o)");
+    tmux.keys(&["p", "Enter"]);
+    tmux.wait_for("opened ariane5-frm");
+    let screen = tmux.wait_for("pinned (o)");
+    assert!(screen.contains("pin ariane5-om"), "{screen}");
+
+    // At 100× the whole run plays in two seconds, through the impact to its end.
+    tmux.keys(&["]", "]", "]", "]", "Space"]);
+    tmux.wait_for("×100");
+    tmux.wait_for("after impact");
+    tmux.wait_for("paused t = 200.0 s");
+    tmux.keys(&["o"]);
+    tmux.wait_for("pin cleared");
+
     tmux.keys(&["q"]);
     let screen = tmux.wait_for("tumble-exit=");
     assert!(screen.contains("tumble-exit=0"), "{screen}");

@@ -4,12 +4,9 @@ use std::time::Duration;
 use tumble_core::model::formulation::Sample;
 use tumble_core::sim::Run;
 
-/// Playback speeds, in simulated seconds per real second.
-pub const SPEEDS: [f64; 7] = [0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0];
-const DEFAULT_SPEED: usize = 3;
-
-/// How far `←`/`→` move while paused, in simulated seconds.
-pub const SCRUB_STEP_S: f64 = 1.0;
+/// Playback speeds, in simulated seconds per real second: real time to 100×.
+pub const SPEEDS: [f64; 7] = [1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0];
+const DEFAULT_SPEED: usize = 2;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Anim {
@@ -28,9 +25,10 @@ impl Default for Anim {
     }
 }
 
-/// The fall ends at the impact when there is one (the run may go on below ground).
+/// Playback runs the whole run, through the impact to `run.duration_s` (or wherever the
+/// run stopped): the fall mode shows in the motion after the impact as well.
 pub fn end_time(run: &Run) -> f64 {
-    run.impact().or(run.samples.last()).map_or(0.0, |s| s.t)
+    run.samples.last().map_or(0.0, |s| s.t)
 }
 
 impl Anim {
@@ -57,10 +55,30 @@ impl Anim {
         }
     }
 
-    pub fn scrub(&mut self, seconds: f64, run: Option<&Run>) {
+    /// `←`/`→`: pauses and moves `steps` output samples on (back when negative), so that
+    /// every sample can be reached whatever the output step.
+    pub fn scrub(&mut self, steps: isize, run: Option<&Run>) {
         self.playing = false;
-        self.t += seconds;
+        let Some(samples) = run.map(|r| r.samples.as_slice()).filter(|s| !s.is_empty()) else {
+            return;
+        };
+        // The sample at or just before the clock, then `steps` from there.
+        let at = samples
+            .partition_point(|s| s.t <= self.t + 1e-9)
+            .saturating_sub(1) as isize;
+        let from = if steps < 0 && samples[at as usize].t < self.t - 1e-9 {
+            at + 1
+        } else {
+            at
+        };
+        let i = (from + steps).clamp(0, samples.len() as isize - 1) as usize;
+        self.t = samples[i].t;
         self.clamp(run);
+    }
+
+    /// Whether the clock is past the run's impact.
+    pub fn after_impact(&self, run: Option<&Run>) -> bool {
+        run.and_then(Run::impact).is_some_and(|i| self.t > i.t)
     }
 
     /// Keeps the clock inside the fall; reaching the end pauses.
@@ -119,5 +137,28 @@ mod tests {
         assert_eq!(sample_at(&samples, -1.0).map(|s| s.x), Some(0.0));
         assert_eq!(sample_at(&samples, 9.0).map(|s| s.x), Some(10.0));
         assert_eq!(sample_at(&[], 1.0), None);
+    }
+
+    #[test]
+    fn scrubbing_visits_every_sample_and_stops_at_the_ends() {
+        let inputs = tumble_core::preset::load("ariane5-om").unwrap();
+        let mut inputs = inputs;
+        inputs.run.output_step_s = 0.25;
+        let run = tumble_core::run(&inputs, &Default::default()).unwrap();
+        let mut anim = Anim::default();
+        let mut seen = vec![anim.t];
+        for _ in 0..run.samples.len() + 3 {
+            anim.scrub(1, Some(&run));
+            if seen.last() != Some(&anim.t) {
+                seen.push(anim.t);
+            }
+        }
+        let all: Vec<f64> = run.samples.iter().map(|s| s.t).collect();
+        assert_eq!(seen, all);
+        anim.scrub(-10, Some(&run));
+        assert_eq!(anim.t, all[all.len() - 11]);
+        anim.t = 0.3;
+        anim.scrub(-1, Some(&run));
+        assert_eq!(anim.t, 0.25);
     }
 }

@@ -26,6 +26,15 @@ pub fn section_title(s: Section) -> &'static str {
     }
 }
 
+/// A preset's name, or a file's stem: what legends call a run.
+pub fn short_source(source: &str) -> String {
+    std::path::Path::new(source)
+        .file_stem()
+        .and_then(|s| s.to_str())
+        .unwrap_or(source)
+        .to_string()
+}
+
 /// Only the reduced model solves for α‴ and so has two roots to choose from.
 pub fn model_has_root(model: ModelKind) -> bool {
     model == ModelKind::Reduced
@@ -88,6 +97,14 @@ impl Shown {
     }
 }
 
+/// A run kept on screen for comparison (`o`), whatever is edited or loaded after.
+#[derive(Debug, Clone)]
+pub struct Pinned {
+    /// The preset and model it came from, for legends and the summary's header.
+    pub label: String,
+    pub run: Run,
+}
+
 pub struct App {
     pub inputs: Inputs,
     /// The preset name or path the inputs came from.
@@ -106,6 +123,7 @@ pub struct App {
     pub failure: Option<String>,
     pub status: Option<Status>,
     pub anim: Option<Anim>,
+    pub pinned: Option<Pinned>,
     /// The sweep view (`w`) and its background work.
     pub sweep: Sweeps,
     pub ascii: bool,
@@ -129,6 +147,7 @@ impl App {
             failure: None,
             status: None,
             anim: None,
+            pinned: None,
             sweep: Sweeps::default(),
             ascii,
             quit: false,
@@ -258,6 +277,27 @@ impl App {
         let now = fields::display(&self.inputs, key).unwrap_or_default();
         let i = choices.iter().position(|c| *c == now).unwrap_or(0) as i32;
         choices[(i + steps).rem_euclid(choices.len() as i32) as usize].to_string()
+    }
+
+    /// `o`: pins the run on screen for comparison, or clears the pin.
+    pub fn toggle_pin(&mut self) {
+        if self.pinned.take().is_some() {
+            return self.say("pin cleared");
+        }
+        if self.solving || self.failure.is_some() {
+            return self.complain("o pins a finished run: wait for this one, or undo (u)");
+        }
+        let Some(run) = self.shown.as_ref().and_then(Shown::primary) else {
+            return self.complain("nothing to pin yet: no run has finished");
+        };
+        let label = short_source(&self.source);
+        self.pinned = Some(Pinned {
+            label: label.clone(),
+            run: run.clone(),
+        });
+        self.say(format!(
+            "pinned {label}: drawn dimmed, kept through edits (o clears)"
+        ));
     }
 
     /// Whether the current model has a root of α‴ to choose: only the reduced one does.

@@ -1,6 +1,6 @@
 //! What each key does, by mode. The help overlay (render/help.rs) lists the same keys.
 
-use super::anim::{Anim, SCRUB_STEP_S};
+use super::anim::Anim;
 use super::app::{App, Mode, Shown};
 use super::files;
 use super::line_edit::LineEdit;
@@ -67,6 +67,7 @@ fn normal(app: &mut App, key: KeyEvent) {
         KeyCode::PageUp => app.nudge(1, BIG_NUDGE),
         KeyCode::PageDown => app.nudge(-1, BIG_NUDGE),
         KeyCode::Char('u') => app.undo(),
+        KeyCode::Char('o') => app.toggle_pin(),
         KeyCode::Char('w') => sweep::start(app),
         KeyCode::Char('r') if !app.has_root() => no_root(app, "r"),
         KeyCode::Char('b') if !app.has_root() && app.overlay != Overlay::Roots => no_root(app, "b"),
@@ -90,8 +91,8 @@ fn normal(app: &mut App, key: KeyEvent) {
         }
         KeyCode::Char('[') => app.anim.get_or_insert_with(Anim::default).change_speed(-1),
         KeyCode::Char(']') => app.anim.get_or_insert_with(Anim::default).change_speed(1),
-        KeyCode::Left => scrub(app, -SCRUB_STEP_S * times as f64),
-        KeyCode::Right => scrub(app, SCRUB_STEP_S * times as f64),
+        KeyCode::Left => scrub(app, -(times as isize)),
+        KeyCode::Right => scrub(app, times as isize),
         KeyCode::Esc => {
             app.anim = None;
             app.status = None;
@@ -123,11 +124,9 @@ fn primary(app: &App) -> Option<&tumble_core::sim::Run> {
     app.shown.as_ref().and_then(Shown::primary)
 }
 
-fn scrub(app: &mut App, seconds: f64) {
+fn scrub(app: &mut App, steps: isize) {
     let run = app.shown.as_ref().and_then(Shown::primary);
-    app.anim
-        .get_or_insert_with(Anim::default)
-        .scrub(seconds, run);
+    app.anim.get_or_insert_with(Anim::default).scrub(steps, run);
 }
 
 /// `r` and `b` on a model without a root of α‴ would solve the same run twice.

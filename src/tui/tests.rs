@@ -406,17 +406,30 @@ fn the_preset_list_opens_the_chosen_preset() {
 }
 
 #[test]
-fn space_plays_to_the_impact_and_stops() {
+fn space_plays_through_the_impact_to_the_end_of_the_run() {
     let mut app = solved("ariane5-frm");
     press(&mut app, " ");
     let run = app.shown.as_ref().and_then(super::app::Shown::primary);
     let mut anim = app.anim.unwrap();
     assert!(anim.playing);
+    let impact = run.unwrap().impact().unwrap().t;
+    anim.tick(
+        Duration::from_secs_f64(impact / anim.speed_factor() + 1.0),
+        run,
+    );
+    assert!(anim.playing, "still playing after the impact");
+    assert!(anim.after_impact(run));
     anim.tick(Duration::from_secs(3600), run);
     assert!(!anim.playing);
-    assert_eq!(anim.t, run.unwrap().impact().unwrap().t);
-    press(&mut app, "]");
-    assert!(app.anim.unwrap().speed_factor() > 5.0);
+    assert_eq!(anim.t, app.inputs.run.duration_s);
+    for _ in 0..10 {
+        press(&mut app, "]");
+    }
+    assert_eq!(app.anim.unwrap().speed_factor(), 100.0);
+    for _ in 0..10 {
+        press(&mut app, "[");
+    }
+    assert_eq!(app.anim.unwrap().speed_factor(), 1.0, "real time");
 }
 
 #[test]
@@ -583,4 +596,61 @@ fn q_inside_help_closes_help_and_does_not_quit() {
     assert_eq!(app.mode, Mode::Normal);
     press(&mut app, "q");
     assert!(app.quit);
+}
+
+#[test]
+fn screen_animation_mid_way_draws_the_attitude() {
+    let mut app = solved("ariane5-om");
+    press(&mut app, " ");
+    let run = app.shown.as_ref().and_then(super::app::Shown::primary);
+    let mut anim = app.anim.unwrap();
+    anim.tick(Duration::from_secs_f64(100.0 / anim.speed_factor()), run);
+    anim.playing = false;
+    app.anim = Some(anim);
+    let text = screen(&app, 120, 40);
+    assert!(text.contains("body · V"), "{text}");
+    assert!(text.contains("after impact"), "{text}");
+    insta::assert_snapshot!(text);
+}
+
+#[test]
+fn o_pins_a_run_that_stays_through_a_preset_load_and_o_clears_it() {
+    let mut app = solved("ariane5-frm");
+    press(&mut app, "o");
+    assert_eq!(app.pinned.as_ref().unwrap().label, "ariane5-frm");
+    super::keys::open_preset(&mut app, "ariane5-om");
+    finish_solve(&mut app);
+    edit(&mut app, "initial.alpha_deg", "6");
+    finish_solve(&mut app);
+    assert!(app.pinned.is_some(), "kept through a load and an edit");
+    let text = screen(&app, 120, 40);
+    assert!(text.contains("pinned (o)"), "{text}");
+    let mode_row = text.lines().find(|l| l.contains("fall mode")).unwrap();
+    assert!(
+        mode_row.contains("OM") && mode_row.contains("FRM"),
+        "{mode_row}"
+    );
+    press(&mut app, "o");
+    assert!(app.pinned.is_none());
+}
+
+#[test]
+fn screen_pinned_comparison() {
+    let mut app = solved("ariane5-frm");
+    press(&mut app, "o");
+    super::keys::open_preset(&mut app, "ariane5-om");
+    finish_solve(&mut app);
+    for (w, h) in [(80, 24), (100, 30), (160, 50)] {
+        insta::assert_snapshot!(format!("pinned_{w}x{h}"), screen(&app, w, h));
+    }
+}
+
+#[test]
+fn an_edit_with_a_pin_and_both_roots_draws() {
+    let mut app = solved("ariane5-frm");
+    press(&mut app, "o");
+    press(&mut app, "b");
+    finish_solve(&mut app);
+    let text = screen(&app, 100, 30);
+    assert!(text.contains("pin ariane5-frm"), "{text}");
 }

@@ -4,9 +4,12 @@ use super::look::{CURSOR, IMPACT, Look};
 use super::plot::{self, Axes, Series};
 use crate::tui::anim::sample_at;
 use crate::tui::app::App;
+use crate::tui::values::compact;
 use ratatui::Frame;
-use ratatui::layout::Rect;
-use ratatui::style::Style;
+use ratatui::layout::{Constraint, Layout, Rect};
+use ratatui::style::{Color, Style};
+use ratatui::text::{Line, Span};
+use ratatui::widgets::canvas::{Canvas, Line as CanvasLine};
 use ratatui::widgets::{Block, Paragraph};
 use tumble_core::model::formulation::Sample;
 use tumble_core::sim::{PointKind, Run};
@@ -52,9 +55,24 @@ fn legend(app: &App, look: Look) -> Vec<(String, Style)> {
             .iter()
             .enumerate()
             .map(|(i, (v, _))| (shown.overlay.label(*v), curve_style(app, look, i)))
+            .chain(pinned_legend(app, look))
             .collect(),
-        _ => Vec::new(),
+        _ => pinned_legend(app, look).collect(),
     }
+}
+
+fn pinned_legend(app: &App, look: Look) -> impl Iterator<Item = (String, Style)> {
+    app.pinned
+        .iter()
+        .map(move |p| (format!("pinned {}", p.label), look.dim()))
+}
+
+/// The pinned run (`o`), dimmed under the current ones.
+fn pinned_curve(app: &App, look: Look, value: impl Fn(&Run) -> Vec<(f64, f64)>) -> Vec<Series> {
+    app.pinned
+        .iter()
+        .map(|p| Series::line(value(&p.run), look.dim(), look.pinned_marker()))
+        .collect()
 }
 
 /// One curve per run: coloured, the second marked with `*`, dimmed after a failed run.
@@ -86,17 +104,39 @@ fn waiting(frame: &mut Frame, area: Rect, title: &str, look: Look, app: &App) {
     frame.render_widget(Paragraph::new(look.t(text).into_owned()).block(block), area);
 }
 
+/// The attitude dial beside the trajectory while animating: its width, and the room the
+/// trajectory keeps at least.
+const DIAL_WIDTH: u16 = 15;
+const DIAL_MIN_CHART: u16 = 26;
+
 pub fn trajectory(frame: &mut Frame, area: Rect, app: &App, look: Look) {
     let runs = runs(app);
     if runs.is_empty() {
         return waiting(frame, area, "Trajectory", look, app);
     }
-    let mut series = curves(app, look, |r| {
+    let now = animated(app);
+    let area = match now {
+        Some(now) if area.width >= DIAL_MIN_CHART + DIAL_WIDTH => {
+            let [chart, dial] =
+                Layout::horizontal([Constraint::Fill(1), Constraint::Length(DIAL_WIDTH)])
+                    .areas(area);
+            attitude_dial(frame, dial, app, &now, look);
+            chart
+        }
+        _ => area,
+    };
+    let mut series = pinned_curve(app, look, |r| {
         plot::thin(above_ground(r))
             .map(|s| (s.x, s.altitude))
             .collect()
     });
-    let drawn = runs.iter().flat_map(|r| above_ground(r));
+    series.extend(curves(app, look, |r| {
+        plot::thin(above_ground(r))
+            .map(|s| (s.x, s.altitude))
+            .collect()
+    }));
+    let pinned = app.pinned.as_ref().map(|p| &p.run);
+    let drawn = runs.iter().copied().chain(pinned).flat_map(above_ground);
     let x = plot::bounds(drawn.clone().map(|s| s.x), 0.05);
     let y = [0.0, plot::bounds(drawn.map(|s| s.altitude), 0.0)[1] * 1.05];
     let impacts: Vec<(f64, f64)> = runs
@@ -109,7 +149,12 @@ pub fn trajectory(frame: &mut Frame, area: Rect, app: &App, look: Look) {
         series.push(Series::scatter(impacts, style, look.point('✕', 'X')));
         legend.push(("✕ impact".into(), style));
     }
-    if let Some(now) = animated(app) {
+    if let Some(now) = now {
+        // After the impact the body stays where it hit, still turning as the run goes on.
+        let (bx, bz) = match runs[0].impact() {
+            Some(i) if now.t > i.t => (i.x, 0.0),
+            _ => (now.x, now.altitude),
+        };
         // The body's axis is at θ = γ + α; cells are about twice as tall as wide.
         let theta = now.gamma + now.alpha;
         let cols = f64::from(area.width.saturating_sub(10).max(1));
@@ -117,13 +162,10 @@ pub fn trajectory(frame: &mut Frame, area: Rect, app: &App, look: Look) {
         let dx = ATTITUDE_LENGTH_CELLS / 2.0 * theta.cos() * (x[1] - x[0]) / cols;
         let dz = ATTITUDE_LENGTH_CELLS / 4.0 * theta.sin() * (y[1] - y[0]) / rows;
         let cursor = Style::default().fg(CURSOR);
-        let body = vec![
-            (now.x - dx, now.altitude - dz),
-            (now.x + dx, now.altitude + dz),
-        ];
+        let body = vec![(bx - dx, bz - dz), (bx + dx, bz + dz)];
         series.push(Series::line(body, cursor, look.line_marker(0)));
-        let centre = vec![(now.x, now.altitude)];
-        series.push(Series::scatter(centre, cursor, look.point('●', 'O')));
+        let nose = vec![(bx + dx, bz + dz)];
+        series.push(Series::scatter(nose, cursor, look.point('●', 'O')));
     }
     let axes = Axes {
         title: "Trajectory",
@@ -134,6 +176,87 @@ pub fn trajectory(frame: &mut Frame, area: Rect, app: &App, look: Look) {
         legend,
     };
     plot::draw(frame, area, look, &axes, &series);
+}
+
+/// A small dial of the attitude under the clock: the body's axis (θ = α + γ, its nose
+/// marked) and the velocity (γ), both in the model's frame, so that the angle between them
+/// is α; then the three angles as numbers.
+fn attitude_dial(frame: &mut Frame, area: Rect, app: &App, now: &Sample, look: Look) {
+    let theta = now.gamma + now.alpha;
+    let body = Style::default().fg(CURSOR);
+    let velocity = Style::default().fg(Color::Green);
+    let title = Line::from(vec![
+        Span::styled(" body", body),
+        Span::styled(look.t(" · ").into_owned(), look.dim()),
+        Span::styled("V ", velocity),
+    ]);
+    let block = Block::bordered().title(title);
+    let inner = block.inner(area);
+    frame.render_widget(block, area);
+    let dial_rows = inner.height.saturating_sub(4).clamp(3, 7);
+    let [dial, readings] =
+        Layout::vertical([Constraint::Length(dial_rows), Constraint::Fill(1)]).areas(inner);
+    // One unit per cell across and two per cell down keeps the dial round.
+    let half_x = f64::from(dial.width) / 2.0;
+    let half_y = f64::from(dial.height);
+    let r = half_x.min(half_y) * 0.9;
+    let marker = look.line_marker(0);
+    let canvas = Canvas::default()
+        .marker(marker)
+        .x_bounds([-half_x, half_x])
+        .y_bounds([-half_y, half_y])
+        .paint(move |ctx| {
+            let (c, s) = (theta.cos() * r, theta.sin() * r);
+            ctx.draw(&CanvasLine::new(-c, -s, c, s, body.fg.unwrap_or_default()));
+            ctx.layer();
+            let (vc, vs) = (now.gamma.cos() * r * 0.8, now.gamma.sin() * r * 0.8);
+            ctx.draw(&CanvasLine::new(
+                0.0,
+                0.0,
+                vc,
+                vs,
+                velocity.fg.unwrap_or_default(),
+            ));
+            ctx.layer();
+            ctx.print(c, s, Span::styled(look.t("●").into_owned(), body));
+        });
+    frame.render_widget(canvas, dial);
+    let after = app
+        .anim
+        .is_some_and(|a| a.after_impact(app.shown.as_ref().and_then(|s| s.primary())));
+    let deg = |v: f64| format!("{}°", compact(wrap_deg(v.to_degrees())));
+    let mut lines = vec![
+        Line::from(vec![Span::styled("θ ", body), Span::raw(deg(theta))]),
+        Line::from(vec![
+            Span::styled("γ ", velocity),
+            Span::raw(deg(now.gamma)),
+        ]),
+        Line::from(vec![Span::raw("α "), Span::raw(deg(now.alpha))]),
+    ];
+    if after {
+        lines.push(Line::from(Span::styled(
+            "after impact",
+            Style::default().fg(IMPACT),
+        )));
+    }
+    let lines: Vec<Line> = lines
+        .into_iter()
+        .map(|l| {
+            Line::from(
+                l.spans
+                    .into_iter()
+                    .map(|s| Span::styled(look.t(&s.content).into_owned(), s.style))
+                    .collect::<Vec<_>>(),
+            )
+        })
+        .collect();
+    frame.render_widget(Paragraph::new(lines), readings);
+}
+
+/// An angle in (−180°, 180°].
+fn wrap_deg(d: f64) -> f64 {
+    let w = (d + 180.0).rem_euclid(360.0) - 180.0;
+    if w == -180.0 { 180.0 } else { w }
 }
 
 pub fn alpha(frame: &mut Frame, area: Rect, app: &App, look: Look) {
@@ -170,10 +293,16 @@ fn time_chart(
     if runs.is_empty() {
         return waiting(frame, area, title, look, app);
     }
-    let mut series = curves(app, look, |r| {
-        plot::thin(&r.samples).map(|s| (s.t, value(s))).collect()
-    });
-    let all = || runs.iter().flat_map(|r| r.samples.iter());
+    let points = |r: &Run| plot::thin(&r.samples).map(|s| (s.t, value(s))).collect();
+    let mut series = pinned_curve(app, look, points);
+    series.extend(curves(app, look, points));
+    let pinned = app.pinned.as_ref().map(|p| &p.run);
+    let all = || {
+        runs.iter()
+            .copied()
+            .chain(pinned)
+            .flat_map(|r| r.samples.iter())
+    };
     let x = plot::bounds(all().map(|s| s.t), 0.0);
     let y = plot::bounds(all().map(value), 0.05);
     let vertical = |t: f64| vec![(t, y[0]), (t, y[1])];

@@ -117,6 +117,16 @@ impl Look {
         }
     }
 
+    /// The pinned run: braille like the others (it is told apart by its dim colour), `,`
+    /// in ASCII.
+    pub fn pinned_marker(&self) -> Marker {
+        if self.ascii {
+            Marker::Custom(',')
+        } else {
+            Marker::Braille
+        }
+    }
+
     pub fn point(&self, unicode: char, ascii: char) -> Marker {
         Marker::Custom(if self.ascii { ascii } else { unicode })
     }

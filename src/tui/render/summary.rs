@@ -1,12 +1,12 @@
 //! The summary pane: fall mode and its metrics, impact, solver cost, one column per run.
 
 use super::look::Look;
-use crate::tui::app::App;
+use crate::tui::app::{App, short_source};
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::{Color, Modifier, Style};
-use ratatui::text::{Line, Span};
-use ratatui::widgets::{Block, Paragraph, Row, Table, Wrap};
+use ratatui::text::{Line, Span, Text};
+use ratatui::widgets::{Block, Cell, Paragraph, Row, Table, Wrap};
 use std::time::Duration;
 use tumble_core::report::cells::opt;
 use tumble_core::sim::Run;
@@ -36,7 +36,10 @@ const FAILURE_LINES: u16 = 2;
 
 /// Lines the pane would like inside its border.
 pub fn wanted_lines(app: &App) -> u16 {
-    let header = app.shown.as_ref().is_some_and(|s| s.runs.len() > 1) as u16;
+    let header = match (column_count(app), app.pinned.is_some()) {
+        (_, true) => 2,
+        (n, false) => (n > 1) as u16,
+    };
     let failure = if app.failure.is_some() {
         FAILURE_LINES
     } else {
@@ -47,8 +50,12 @@ pub fn wanted_lines(app: &App) -> u16 {
 
 /// Columns the pane would like inside its border: labels plus one column per run.
 pub fn wanted_columns(app: &App) -> u16 {
-    let runs = app.shown.as_ref().map_or(1, |s| s.runs.len().max(1)) as u16;
-    LABEL_WIDTH + runs * (VALUE_WIDTH + 1)
+    LABEL_WIDTH + column_count(app).max(1) as u16 * (VALUE_WIDTH + 1)
+}
+
+/// The runs shown, and the pinned one.
+fn column_count(app: &App) -> usize {
+    app.shown.as_ref().map_or(0, |s| s.runs.len()) + app.pinned.is_some() as usize
 }
 
 fn values(run: &Run) -> [String; LABELS.len()] {
@@ -141,36 +148,60 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, look: Look) {
         return;
     };
     let dim = app.failure.is_some();
-    let columns: Vec<[String; LABELS.len()]> = shown.runs.iter().map(|(_, r)| values(r)).collect();
+    let many = shown.runs.len() > 1;
     let value_style = |i: usize| {
         if dim {
             look.dim()
-        } else if shown.runs.len() > 1 {
+        } else if many {
             look.series(i)
         } else {
             Style::default()
         }
     };
+    // (header, values, style): the runs shown, then the pinned run, dimmed.
+    let mut columns: Vec<(String, [String; LABELS.len()], Style)> = shown
+        .runs
+        .iter()
+        .enumerate()
+        .map(|(i, (variant, r))| {
+            let name = if many {
+                shown.overlay.label(*variant)
+            } else {
+                short_source(&app.source)
+            };
+            (name, values(r), value_style(i))
+        })
+        .collect();
+    if let Some(p) = &app.pinned {
+        columns.push((p.label.clone(), values(&p.run), look.dim()));
+    }
     let rows = LABELS.iter().enumerate().map(|(r, label)| {
         let mut cells = vec![Span::styled(look.t(label).into_owned(), look.dim())];
-        for (i, col) in columns.iter().enumerate() {
-            cells.push(Span::styled(look.t(&col[r]).into_owned(), value_style(i)));
+        for (_, col, style) in &columns {
+            cells.push(Span::styled(look.t(&col[r]).into_owned(), *style));
         }
         Row::new(cells)
     });
     let mut widths = vec![Constraint::Length(LABEL_WIDTH)];
     widths.extend(columns.iter().map(|_| Constraint::Fill(1)));
     let mut table = Table::new(rows, widths).column_spacing(1);
-    if shown.runs.len() > 1 {
-        let mut header = vec![Span::raw("")];
-        for (i, (variant, _)) in shown.runs.iter().enumerate() {
-            let name = shown.overlay.label(*variant);
-            header.push(Span::styled(
-                name,
-                value_style(i).add_modifier(Modifier::BOLD),
-            ));
+    if columns.len() > 1 {
+        // With a pin, a second line says which column is which.
+        let pinned = app.pinned.is_some();
+        let last = columns.len() - 1;
+        let mut header = vec![Cell::from("")];
+        for (i, (name, _, style)) in columns.iter().enumerate() {
+            let mut lines = vec![Line::styled(
+                look.t(name).into_owned(),
+                style.add_modifier(Modifier::BOLD),
+            )];
+            if pinned {
+                let note = if i == last { "pinned (o)" } else { "now" };
+                lines.push(Line::styled(note, *style));
+            }
+            header.push(Cell::from(Text::from(lines)));
         }
-        table = table.header(Row::new(header));
+        table = table.header(Row::new(header).height(1 + pinned as u16));
     }
     frame.render_widget(table, table_area);
 }
