@@ -69,6 +69,8 @@ pub enum Mode {
         selected: usize,
     },
     SaveAs(LineEdit),
+    /// `W`: the values to sweep the selected field over, typed as a list or a range.
+    SweepValues(LineEdit),
     ExportAs(LineEdit),
     /// Waiting for y/n before replacing an existing file.
     Overwrite {
@@ -115,6 +117,8 @@ pub struct App {
     pub pane: usize,
     pub cursor: [usize; 3],
     pub mode: Mode,
+    /// How far the help's notes are scrolled (↑↓ inside help).
+    pub help_scroll: u16,
     pub overlay: Overlay,
     pub generation: u64,
     pub solving: bool,
@@ -140,6 +144,7 @@ impl App {
             pane: 0,
             cursor: [0; 3],
             mode: Mode::Normal,
+            help_scroll: 0,
             overlay: Overlay::Single,
             generation: 0,
             solving: false,

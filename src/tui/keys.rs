@@ -36,6 +36,7 @@ pub fn handle(app: &mut App, key: KeyEvent) {
         Mode::Presets { items, selected } => presets(app, key, items, selected),
         Mode::SaveAs(line) => prompt(app, key, line, Mode::SaveAs, save),
         Mode::ExportAs(line) => prompt(app, key, line, Mode::ExportAs, export),
+        Mode::SweepValues(line) => prompt(app, key, line, Mode::SweepValues, sweep::start_typed),
         Mode::Overwrite { path, contents } => match key.code {
             KeyCode::Char('y' | 'Y') => write(app, &path, &contents),
             KeyCode::Char('n' | 'N') | KeyCode::Esc => {
@@ -54,7 +55,10 @@ fn normal(app: &mut App, key: KeyEvent) {
     let times = if shift { BIG_NUDGE } else { 1 };
     match key.code {
         KeyCode::Char('q') => app.quit = true,
-        KeyCode::Char('?') => app.mode = Mode::Help,
+        KeyCode::Char('?') => {
+            app.help_scroll = 0;
+            app.mode = Mode::Help;
+        }
         KeyCode::Up | KeyCode::Char('k') => app.move_cursor(-1),
         KeyCode::Down | KeyCode::Char('j') => app.move_cursor(1),
         KeyCode::Tab => app.next_pane(1),
@@ -69,6 +73,7 @@ fn normal(app: &mut App, key: KeyEvent) {
         KeyCode::Char('u') => app.undo(),
         KeyCode::Char('o') => app.toggle_pin(),
         KeyCode::Char('w') => sweep::start(app),
+        KeyCode::Char('W') => sweep::ask(app),
         KeyCode::Char('r') if !app.has_root() => no_root(app, "r"),
         KeyCode::Char('b') if !app.has_root() && app.overlay != Overlay::Roots => no_root(app, "b"),
         KeyCode::Char('r') => app.cycle("run.root"),
@@ -114,9 +119,12 @@ fn sweep_view(app: &mut App, code: KeyCode) {
         KeyCode::Esc => sweep::close(app),
         KeyCode::Char('u') => app.undo(),
         KeyCode::Char('w') => sweep::start(app),
+        KeyCode::Char('W') => sweep::ask(app),
         KeyCode::Char('q') => app.quit = true,
         KeyCode::Char('?') => app.mode = Mode::Help,
-        _ => app.say("in the sweep: ↑↓ pick · Enter sets the value · w sweeps again · Esc closes"),
+        _ => app.say(
+            "in the sweep: ↑↓ pick · Enter sets the value · w sweeps again · W types values · Esc closes",
+        ),
     }
 }
 
@@ -142,7 +150,18 @@ fn no_root(app: &mut App, key: &str) {
 fn help(app: &mut App, key: KeyEvent) {
     match key.code {
         KeyCode::Esc | KeyCode::Char('?' | 'q') | KeyCode::Enter => {}
-        _ => app.mode = Mode::Help,
+        code => {
+            // The notes scroll; the rendering stops at their end.
+            let by: i32 = match code {
+                KeyCode::Down | KeyCode::Char('j') => 1,
+                KeyCode::Up | KeyCode::Char('k') => -1,
+                KeyCode::PageDown | KeyCode::Char(' ') => 10,
+                KeyCode::PageUp => -10,
+                _ => 0,
+            };
+            app.help_scroll = (i32::from(app.help_scroll) + by).clamp(0, 200) as u16;
+            app.mode = Mode::Help;
+        }
     }
 }
 

@@ -139,19 +139,64 @@ impl Sweeps {
     }
 }
 
-/// `w`: sweeps the selected field around its value, replacing any sweep on screen.
-pub fn start(app: &mut App) {
+/// Most values a typed sweep may have: each is a row of the table and a curve.
+pub const MAX_TYPED: usize = 201;
+
+/// The field `w` and `W` would sweep, or why it cannot be swept.
+fn sweepable(app: &mut App, key: char) -> Option<&'static Field> {
     let field = app.selected_field();
     if sweep::numeric_field(field.key).is_err() {
-        return app.complain(format!(
-            "{}: not a number, so w cannot sweep it (pick a numeric field)",
+        app.complain(format!(
+            "{}: not a number, so {key} cannot sweep it (pick a numeric field)",
             field.key
         ));
+        return None;
     }
+    Some(field)
+}
+
+/// `w`: sweeps the selected field around its value, replacing any sweep on screen.
+pub fn start(app: &mut App) {
+    let Some(field) = sweepable(app, 'w') else {
+        return;
+    };
     let Some(v) = app.value_of(field) else {
         return app.complain(format!("{}: type a value first (Enter)", field.key));
     };
     let values = values_around(&app.inputs, field, v);
+    start_with(app, field, values);
+}
+
+/// `W`: asks for the values, as a list (`80, 82.5, 85`) or a range (`80:90:2`), the
+/// syntax of `tumble sweep --values` and `--range`.
+pub fn ask(app: &mut App) {
+    if let Some(field) = sweepable(app, 'W') {
+        app.mode = super::app::Mode::SweepValues(super::line_edit::LineEdit::new(""));
+        app.say(format!("values of {} to sweep", field.key));
+    }
+}
+
+/// Enter in the `W` prompt: sweeps over the typed values, or says what is wrong with them.
+pub fn start_typed(app: &mut App, text: &str) {
+    let Some(field) = sweepable(app, 'W') else {
+        return;
+    };
+    let values = match sweep::parse_values(text) {
+        Ok(v) if v.len() > MAX_TYPED => {
+            return app.complain(format!(
+                "{} values: the explorer shows at most {MAX_TYPED} (tumble sweep takes more)",
+                v.len()
+            ));
+        }
+        Ok(v) if v.is_empty() => return app.complain("no values to sweep"),
+        Ok(v) => v,
+        Err(e) => return app.complain(e.to_string()),
+    };
+    start_with(app, field, values);
+}
+
+fn start_with(app: &mut App, field: &'static Field, values: Vec<f64>) {
+    let v = app.value_of(field);
     let cases = match sweep::cases(&app.inputs, field.key, &values, &[], &[]) {
         Ok(cases) => cases,
         Err(e) => return app.complain(e.to_string()),
@@ -169,7 +214,7 @@ pub fn start(app: &mut App) {
         generation: sweeps.generation,
         field,
         base: app.inputs.clone(),
-        selected: values.iter().position(|&x| x == v).unwrap_or(0),
+        selected: values.iter().position(|&x| Some(x) == v).unwrap_or(0),
         rows: vec![None; values.len()],
         values,
         done: 0,

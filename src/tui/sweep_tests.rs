@@ -280,3 +280,32 @@ fn the_columns_stay_put_as_the_current_value_mark_moves() {
         );
     }
 }
+
+#[test]
+fn capital_w_sweeps_a_typed_list_or_range() {
+    let mut app = solved("ariane5-frm");
+    select(&mut app, "initial.alpha_deg");
+    press(&mut app, "W");
+    assert!(matches!(app.mode, super::app::Mode::SweepValues(_)));
+    press(&mut app, "70:90:5");
+    handle(&mut app, key(KeyCode::Enter));
+    let view = app.sweep.view.as_ref().expect("a sweep");
+    assert_eq!(view.values, [70.0, 75.0, 80.0, 85.0, 90.0]);
+    assert_eq!(view.selected, 3, "the current value's row");
+    finish_sweep(&mut app);
+    let text = screen(&app, 100, 30);
+    assert!(text.contains("70 … 90 deg"), "{text}");
+    press(&mut app, "W");
+    press(&mut app, "80, 82.5,85");
+    handle(&mut app, key(KeyCode::Enter));
+    assert_eq!(app.sweep.view.as_ref().unwrap().values, [80.0, 82.5, 85.0]);
+    press(&mut app, "W");
+    press(&mut app, "1:x:2");
+    handle(&mut app, key(KeyCode::Enter));
+    assert!(app.status.clone().unwrap().error);
+    assert!(
+        app.status.clone().unwrap().text.contains("1:x:2"),
+        "{:?}",
+        app.status
+    );
+}

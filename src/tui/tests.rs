@@ -654,3 +654,28 @@ fn an_edit_with_a_pin_and_both_roots_draws() {
     let text = screen(&app, 100, 30);
     assert!(text.contains("pin ariane5-frm"), "{text}");
 }
+
+#[test]
+fn help_explains_the_screen_and_scrolls_to_its_last_note() {
+    let mut app = solved("ariane5-frm");
+    press(&mut app, "?");
+    let text = screen(&app, 160, 50);
+    for words in [
+        "OM, oscillatory mode",
+        "FRM, full-revolution mode",
+        "Two frames",
+        "Wrapped centre",
+    ] {
+        assert!(text.contains(words), "{words}\n{text}");
+    }
+    insta::assert_snapshot!("help_160x50", text);
+    let first = screen(&app, 80, 24);
+    assert!(first.contains("more"), "{first}");
+    for _ in 0..40 {
+        handle(&mut app, key(KeyCode::Down));
+    }
+    assert_eq!(app.mode, Mode::Help);
+    let last = screen(&app, 80, 24);
+    assert!(last.contains("half-written"), "{last}");
+    insta::assert_snapshot!("help_80x24_scrolled", last);
+}

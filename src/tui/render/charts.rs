@@ -224,7 +224,7 @@ fn attitude_dial(frame: &mut Frame, area: Rect, app: &App, now: &Sample, look: L
     let after = app
         .anim
         .is_some_and(|a| a.after_impact(app.shown.as_ref().and_then(|s| s.primary())));
-    let deg = |v: f64| format!("{}°", compact(wrap_deg(v.to_degrees())));
+    let deg = |v: f64| format!("{} deg", compact(wrap_deg(v.to_degrees())));
     let mut lines = vec![
         Line::from(vec![Span::styled("θ ", body), Span::raw(deg(theta))]),
         Line::from(vec![

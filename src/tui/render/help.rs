@@ -24,13 +24,14 @@ pub const KEYS: &[(&str, &str)] = &[
     ("c", "both models"),
     ("o", "pin this run to compare"),
     ("w", "sweep the field around it"),
+    ("W", "sweep a typed list/range"),
     ("", "Files"),
     ("p", "open a preset"),
     ("s", "save as a preset file"),
     ("e", "export time series CSV"),
     ("", "Animation"),
     ("Space", "play / pause the whole run"),
-    ("[ ]", "slower / faster (1× to 100×)"),
+    ("[ ]", "slower / faster (1×–100×)"),
     ("← →", "step a sample (Shift: 10)"),
     ("Esc", "stop animation or sweep"),
     ("", "Other"),
@@ -40,12 +41,29 @@ pub const KEYS: &[(&str, &str)] = &[
 ];
 
 pub const NOTES: &[&str] = &[
-    "Inertia: the default I = mR²/2 is the source's choice. For a realistic pitch inertia \
-     set rocket.inertia_kg_m2, e.g. m(R²/4 + l²/12) ≈ 1.67e8 kg·m² for Ariane 5 \
-     (oscillations about 7.6× slower).",
+    "Fall modes. OM, oscillatory mode: the body rocks about a centre angle, with a period \
+     and an amplitude (centre±ampl). FRM, full-revolution mode: the body tumbles, α keeps \
+     growing, and the summary gives the range of α̇ instead. FRM->OM 41s: tumbling until \
+     41 s, then rocking; OM->FRM the other way round.",
+    "Wrapped centre. α is never wrapped: α(t) is drawn unwrapped. The centre of an \
+     oscillation is wrapped to -180..180 deg, so a body rocking between 85 and 258 deg, \
+     nose backwards, has centre -177.5 (= 182.5) with amplitude 75.3.",
+    "Two frames. The model solves in a frame that falls freely from the release point: \
+     V(t), γ and the dial's velocity are that frame's, not the ground's. Values marked _w \
+     (impact V_w, impact γ_w) are world values, what the ground sees; X and Z are world \
+     positions. The body's axis is at θ = α + γ.",
+    "ε̄ = -ε C_D0² / C_Mα, at release: 0 < ε̄ < 8 oscillates (every real rocket, about \
+     1.9e-6 for Ariane 5), ε̄ ≥ 8 turns without oscillating, ε̄ < 0 is statically unstable; \
+     small-angle case names which.",
+    "α̇ (shown α' where a terminal cannot draw the dot) is the pitch rate, in deg/s \
+     everywhere; α̈ (α'') in deg/s². model is run.model: reduced (the source's closed \
+     form, with a root of α‴ to choose: plus, or minus *) or direct (no root).",
+    "Inertia: the default I = mR²/2 is the source's choice (auto). For a realistic pitch \
+     inertia set rocket.inertia_kg_m2, e.g. m(R²/4 + l²/12) ≈ 1.67e8 kg·m² for Ariane 5 \
+     (oscillations about 7.6× slower); type auto or nothing to go back.",
+    "Compare: o pins the run on screen; it stays, dimmed, through edits and preset loads, \
+     its summary in the last column. o again clears it.",
     "p lists ./presets/*.toml too; s saves there. Files are replaced whole, never half-written.",
-    "V is the model's speed in the free-falling frame, not the ground speed.",
-    "OM: oscillating. FRM: tumbling. ε̄: the small-angle regime at release.",
 ];
 
 fn key_lines(look: Look, keys: &[(&str, &str)]) -> Vec<Line<'static>> {
@@ -110,12 +128,10 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, look: Look) {
     let note_width = width.saturating_sub(2).max(1);
     let note_rows = texts
         .iter()
-        .map(|n| (n.chars().count() as u16).div_ceil(note_width))
-        .sum::<u16>()
-        // Words wrap before the edge: a line of slack.
-        + 1;
+        .map(|n| wrapped_rows(n, note_width))
+        .sum::<u16>();
     let height = (key_rows + note_rows + 3).min(area.height);
-    let title = (Color::Cyan, " Help · Esc closes ".to_string());
+    let title = (Color::Cyan, " Help · ↑↓ scroll · Esc closes ".to_string());
     let (popup, block) = super::popup::open_box(frame, area, (width, height), 2, title, look);
     let inner = block.inner(popup);
     frame.render_widget(block, popup);
@@ -130,5 +146,44 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, look: Look) {
     for (keys, rect) in columns.iter().zip(column_areas.iter()) {
         frame.render_widget(Paragraph::new(key_lines(look, keys)), *rect);
     }
-    frame.render_widget(Paragraph::new(notes).wrap(Wrap { trim: true }), notes_area);
+    // Scrolled by ↑↓, never past the end of the notes.
+    let hidden = note_rows.saturating_sub(notes_area.height);
+    let scroll = app.help_scroll.min(hidden);
+    frame.render_widget(
+        Paragraph::new(notes)
+            .wrap(Wrap { trim: true })
+            .scroll((scroll, 0)),
+        notes_area,
+    );
+    if scroll < hidden {
+        let more = Line::from(Span::styled(
+            look.t(" ↓ more ").into_owned(),
+            Style::default().fg(Color::Yellow),
+        ))
+        .right_aligned();
+        let bottom = Rect {
+            y: popup.y + popup.height - 1,
+            height: 1,
+            ..popup
+        };
+        frame.render_widget(more, bottom);
+    }
+}
+
+/// Rows `text` takes when wrapped at words into `width` columns, as the paragraph does.
+fn wrapped_rows(text: &str, width: u16) -> u16 {
+    let width = usize::from(width.max(1));
+    let mut rows = 1;
+    let mut used = 0;
+    for word in text.split_whitespace() {
+        let w = word.chars().count();
+        let need = if used == 0 { w } else { used + 1 + w };
+        if need <= width {
+            used = need;
+        } else {
+            rows += 1 + (w.saturating_sub(1) / width) as u16;
+            used = if w > width { w % width } else { w };
+        }
+    }
+    rows
 }

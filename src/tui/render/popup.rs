@@ -31,6 +31,14 @@ pub fn render(frame: &mut Frame, area: Rect, mode: &Mode, look: Look) {
                 prompt_room(area),
             ),
         ),
+        Mode::SweepValues(line) => (
+            "Sweep · Enter runs, Esc cancels",
+            prompt_lines(
+                "Values: a list (80, 82.5, 85) or a range START:STOP:STEP (80:90:2)",
+                line,
+                prompt_room(area),
+            ),
+        ),
         Mode::Overwrite { path, .. } => (
             "File exists",
             vec![

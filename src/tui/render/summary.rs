@@ -2,6 +2,7 @@
 
 use super::look::Look;
 use crate::tui::app::{App, short_source};
+use crate::tui::values::compact;
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::{Color, Modifier, Style};
@@ -19,11 +20,11 @@ const LABELS: [&str; 13] = [
     "impact t (s)",
     "impact X (m)",
     "period (s)",
-    "centre±ampl (°)",
-    "α̇ range (rad/s)",
-    "max |α̈| (rad/s²)",
-    "impact V (m/s)",
-    "impact γ (°)",
+    "centre±ampl (deg)",
+    "α̇ range (deg/s)",
+    "max |α̈| (deg/s²)",
+    "impact V_w (m/s)",
+    "impact γ_w (deg)",
     "steps (rejected)",
     "RHS evaluations",
     "small-angle case",
@@ -83,18 +84,18 @@ fn values(run: &Run) -> [String; LABELS.len()] {
             _ => "–".into(),
         },
         match (m.alpha_rate_min_rad_s, m.alpha_rate_max_rad_s) {
-            (Some(lo), Some(hi)) => format!("{lo:.3}…{hi:.3}"),
+            (Some(lo), Some(hi)) => {
+                format!("{}…{}", compact(lo.to_degrees()), compact(hi.to_degrees()))
+            }
             _ => "–".into(),
         },
-        format!("{:.4}", s.alpha_acc_max_rad_s2),
+        compact(s.alpha_acc_max_rad_s2.to_degrees()),
         impact(|i| format!("{:.1}", i.speed_m_s)),
         impact(|i| format!("{:.1}", i.flight_path_deg)),
         format!("{} ({})", s.stats.steps_accepted, s.stats.steps_rejected),
         s.stats.rhs_evals.to_string(),
         tumble_core::report::name(&s.analytic.case),
-        s.analytic
-            .epsilon_bar
-            .map_or_else(|| "∞".into(), |e| format!("{e:.2e}")),
+        s.analytic.epsilon_bar.map_or_else(|| "∞".into(), compact),
     ]
 }
 

@@ -68,7 +68,22 @@ fn value_header(view: &SweepView, look: Look) -> [String; 2] {
 fn row_cells(view: &SweepView, row: usize, look: Look) -> [String; 9] {
     let mut out: [String; 9] = Default::default();
     match view.outcome(row) {
-        Some(Ok(run)) => out = cells::cells(&run.summary),
+        Some(Ok(run)) => {
+            out = cells::cells(&run.summary);
+            let (m, s) = (&run.summary.mode, &run.summary);
+            // α̇ and α̈ in degrees, as everywhere else on screen.
+            out[3] = match (m.alpha_rate_min_rad_s, m.alpha_rate_max_rad_s) {
+                (Some(lo), Some(hi)) => {
+                    format!(
+                        "{} … {}",
+                        compact(lo.to_degrees()),
+                        compact(hi.to_degrees())
+                    )
+                }
+                _ => out[3].clone(),
+            };
+            out[4] = compact(s.alpha_acc_max_rad_s2.to_degrees());
+        }
         Some(Err(_)) => out[0] = "✗ failed".into(),
         None if view.failure.is_some() => out[0] = "✗ failed".into(),
         None => out[0] = "…".into(),
@@ -93,7 +108,9 @@ fn table(frame: &mut Frame, area: Rect, app: &App, view: &SweepView, look: Look)
     let cells: Vec<[String; 9]> = (0..view.values.len())
         .map(|r| row_cells(view, r, look))
         .collect();
-    let headers = cells::HEADERS.map(|h| header(h, look));
+    let mut headers = cells::HEADERS.map(|h| header(h, look));
+    headers[3] = header("α̇ range (deg/s)", look);
+    headers[4] = header("max |α̈| (deg/s²)", look);
     let value_header = value_header(view, look);
     let column_width = |c: usize| {
         let cells = cells.iter().map(|row| width(&row[c]));
