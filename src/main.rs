@@ -26,9 +26,23 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
+    // `tumble --ascii` and `tumble tui --ascii` both draw in ASCII.
+    let ascii = args.ascii;
     let outcome = match args.command {
-        None => explore(TuiArgs::default()),
-        Some(Command::Tui(a)) => explore(a),
+        None => explore(TuiArgs {
+            ascii,
+            ..TuiArgs::default()
+        }),
+        Some(Command::Tui(a)) => explore(TuiArgs {
+            ascii: a.ascii || ascii,
+            ..a
+        }),
+        Some(Command::Headless(_)) if ascii => Err((
+            "--ascii is for the explorer (tumble --ascii, tumble tui --ascii); the other \
+             commands print plain text already"
+                .to_string(),
+            2,
+        )),
         Some(Command::Headless(command)) => {
             cli::dispatch(command).map_err(|e| (e.to_string(), e.exit_code()))
         }

@@ -117,6 +117,10 @@ fn main() -> ExitCode {
             "a_tiny_window_says_so_instead_of_crashing",
             a_tiny_window_says_so_instead_of_crashing,
         ),
+        pty_trial(
+            "a_c_locale_or_a_plain_term_gets_plain_ascii",
+            a_c_locale_or_a_plain_term_gets_plain_ascii,
+        ),
     ];
     libtest_mimic::run(&Arguments::from_args(), trials).exit_code()
 }
@@ -125,7 +129,7 @@ fn the_explorer_solves_overlays_edits_sweeps_and_quits_cleanly() {
     let dir = std::env::temp_dir().join(format!("tumble-pty-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let command = format!(
-        "cd {} && {} tui ariane5-om; echo tumble-exit=$?; sleep 30",
+        "cd {} && LC_ALL= LANG=C.UTF-8 {} tui ariane5-om; echo tumble-exit=$?; sleep 30",
         dir.display(),
         env!("CARGO_BIN_EXE_tumble")
     );
@@ -159,7 +163,7 @@ fn the_explorer_solves_overlays_edits_sweeps_and_quits_cleanly() {
     tmux.wait_for("initial.alpha_deg = 81 from the sweep");
     tmux.keys(&["Escape"]);
     let screen = tmux.wait_for("sweep closed");
-    let alpha = screen.lines().find(|l| l.contains("angle of attack"));
+    let alpha = screen.lines().find(|l| l.contains("attack"));
     assert!(alpha.is_some_and(|l| l.contains(" 81 deg")), "{screen}");
 
     // o pins this run; it stays, dimmed, while another preset is opened.
@@ -195,4 +199,39 @@ fn a_tiny_window_says_so_instead_of_crashing() {
     tmux.wait_for("too small");
     tmux.keys(&["q"]);
     assert!(tmux.wait_for("tumble-exit=").contains("tumble-exit=0"));
+}
+
+/// Every character on the screen is printable ASCII.
+fn assert_plain(screen: &str) {
+    let stray: Vec<char> = screen
+        .chars()
+        .filter(|&c| c != '\n' && !(' '..='~').contains(&c))
+        .collect();
+    assert!(stray.is_empty(), "not ASCII: {stray:?}\n{screen}");
+}
+
+fn a_c_locale_or_a_plain_term_gets_plain_ascii() {
+    let bin = env!("CARGO_BIN_EXE_tumble");
+    for (label, env, args) in [
+        ("locale", "LC_ALL= LC_CTYPE= LANG=C", ""),
+        ("term", "LC_ALL= LANG=C.UTF-8 TERM=vt100", ""),
+        ("flag", "LC_ALL= LANG=C.UTF-8", "--ascii"),
+        ("tuiflag", "LC_ALL= LANG=C.UTF-8", "tui --ascii"),
+    ] {
+        let command = format!("{env} {bin} {args}; echo tumble-exit=$?; sleep 30");
+        let tmux = Tmux::start(label, &command, 100, 30).expect("tmux starts a session");
+        let screen = tmux.wait_for("solved in");
+        assert_plain(&screen);
+        tmux.keys(&["?"]);
+        assert_plain(&tmux.wait_for("Help"));
+        tmux.keys(&["Escape"]);
+        tmux.wait_for_gone("Esc closes");
+        tmux.keys(&["Space"]);
+        assert_plain(&tmux.wait_for("playing"));
+        tmux.keys(&["q"]);
+        assert!(
+            tmux.wait_for("tumble-exit=").contains("tumble-exit=0"),
+            "{label}"
+        );
+    }
 }

@@ -25,6 +25,10 @@ use tumble_core::preset::InputError;
                   With no command, opens the explorer on the ariane5-frm preset."
 )]
 pub struct Args {
+    /// Draw the explorer with plain ASCII, for terminals without Unicode (chosen by itself
+    /// when the locale is not UTF-8 or TERM is vt100, linux or dumb).
+    #[arg(long)]
+    pub ascii: bool,
     #[command(subcommand)]
     pub command: Option<Command>,
 }
@@ -61,7 +65,8 @@ pub struct TuiArgs {
     /// An embedded preset name or a path to a preset file.
     #[arg(default_value = tumble_core::preset::DEFAULT_PRESET)]
     pub preset: String,
-    /// Draw with plain ASCII, for terminals without Unicode.
+    /// Draw with plain ASCII, for terminals without Unicode (chosen by itself when the
+    /// locale is not UTF-8 or TERM is vt100, linux or dumb).
     #[arg(long)]
     pub ascii: bool,
 }

@@ -131,6 +131,8 @@ pub struct App {
     /// The sweep view (`w`) and its background work.
     pub sweep: Sweeps,
     pub ascii: bool,
+    /// No colours: the terminal has none.
+    pub mono: bool,
     pub quit: bool,
     job: Option<Job>,
 }
@@ -155,6 +157,7 @@ impl App {
             pinned: None,
             sweep: Sweeps::default(),
             ascii,
+            mono: false,
             quit: false,
             job: None,
         };

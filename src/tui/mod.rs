@@ -42,7 +42,8 @@ const FRAME: Duration = Duration::from_millis(33);
 pub struct Options {
     /// An embedded preset name or a path to a preset file.
     pub preset: String,
-    /// Draw with plain ASCII.
+    /// Draw with plain ASCII, whatever the terminal seems to support; without it the
+    /// explorer still chooses ASCII when the locale or `TERM` says Unicode cannot be drawn.
     pub ascii: bool,
 }
 
@@ -73,7 +74,9 @@ pub fn open(options: Options) -> Result<(), TuiError> {
     if !(std::io::stdin().is_terminal() && std::io::stdout().is_terminal()) {
         return Err(TuiError::NoTerminal);
     }
-    let mut app = App::new(inputs, &options.preset, options.ascii);
+    let caps = render::look::detect(|k| std::env::var(k).ok());
+    let mut app = App::new(inputs, &options.preset, options.ascii || caps.ascii);
+    app.mono = caps.mono;
     let (events, inbox) = mpsc::channel();
     let mut worker = Worker::spawn(Arc::new(tumble_core::run), events.clone());
     let sweeper = Sweeper::new(events.clone());

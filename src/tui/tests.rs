@@ -679,3 +679,54 @@ fn help_explains_the_screen_and_scrolls_to_its_last_note() {
     assert!(last.contains("half-written"), "{last}");
     insta::assert_snapshot!("help_80x24_scrolled", last);
 }
+
+/// The bytes of a frame above 0x7E: none in ASCII mode.
+fn high_bytes(text: &str) -> Vec<char> {
+    text.chars().filter(|&c| c as u32 > 0x7e).collect()
+}
+
+#[test]
+fn ascii_frames_hold_no_byte_above_0x7e() {
+    let mut app = solved("ariane5-frm");
+    app.ascii = true;
+    press(&mut app, "o");
+    super::keys::open_preset(&mut app, "ariane5-om");
+    finish_solve(&mut app);
+    press(&mut app, "b");
+    finish_solve(&mut app);
+    for _ in 0..60 {
+        handle(&mut app, key(KeyCode::Right));
+    }
+    let mut frames = Vec::new();
+    for (w, h) in [(80, 24), (100, 30), (160, 50)] {
+        frames.push(screen(&app, w, h));
+    }
+    insta::assert_snapshot!("ascii_pinned_playing_100x30", frames[1].clone());
+    press(&mut app, "?");
+    frames.push(screen(&app, 80, 24));
+    frames.push(screen(&app, 160, 50));
+    handle(&mut app, key(KeyCode::Esc));
+    failed_long(&mut app);
+    frames.push(screen(&app, 100, 30));
+    for text in frames {
+        assert!(
+            high_bytes(&text).is_empty(),
+            "{:?}\n{text}",
+            high_bytes(&text)
+        );
+        assert!(
+            !text.contains('#'),
+            "a character without an ASCII form\n{text}"
+        );
+    }
+}
+
+#[test]
+fn screens_of_both_presets_at_three_sizes() {
+    for preset in ["ariane5-frm", "ariane5-om"] {
+        let app = solved(preset);
+        for (w, h) in [(80, 24), (100, 30), (160, 50)] {
+            insta::assert_snapshot!(format!("{preset}_{w}x{h}"), screen(&app, w, h));
+        }
+    }
+}

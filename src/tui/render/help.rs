@@ -131,7 +131,10 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, look: Look) {
         .map(|n| wrapped_rows(n, note_width))
         .sum::<u16>();
     let height = (key_rows + note_rows + 3).min(area.height);
-    let title = (Color::Cyan, " Help · ↑↓ scroll · Esc closes ".to_string());
+    let title = (
+        Color::Cyan,
+        look.t(" Help · ↑ ↓ scroll · Esc closes ").into_owned(),
+    );
     let (popup, block) = super::popup::open_box(frame, area, (width, height), 2, title, look);
     let inner = block.inner(popup);
     frame.render_widget(block, popup);

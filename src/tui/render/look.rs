@@ -39,6 +39,10 @@ const WORDS: &[(&str, &str)] = &[
     ("α", "alpha"),
     ("γ", "gamma"),
     ("ν", "nu"),
+    ("θ", "th"),
+    ("∞", "inf"),
+    ("§", "S"),
+    ("✓", "ok"),
     ("₀", "0"),
     ("·", "."),
     ("²", "^2"),
@@ -66,9 +70,42 @@ const WORDS: &[(&str, &str)] = &[
     ("│", "|"),
 ];
 
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, Default)]
 pub struct Look {
     pub ascii: bool,
+    /// No colours at all (a vt100 or a dumb terminal): emphasis by bold and reverse only.
+    pub mono: bool,
+}
+
+/// What the terminal can draw, from the environment the explorer starts in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Caps {
+    /// Only ASCII: the locale is not UTF-8, or the terminal cannot draw Unicode.
+    pub ascii: bool,
+    /// No colours.
+    pub mono: bool,
+}
+
+/// Terminals that draw no Unicode, whatever the locale says.
+const PLAIN_TERMS: [&str; 3] = ["vt100", "linux", "dumb"];
+/// Terminals without colour.
+const MONO_TERMS: [&str; 2] = ["vt100", "dumb"];
+
+/// Reads `LC_ALL`, `LC_CTYPE`, `LANG` (the first one set decides, as in C's setlocale) and
+/// `TERM` through `var`. An unset locale is the C locale, which is ASCII.
+pub fn detect(var: impl Fn(&str) -> Option<String>) -> Caps {
+    let locale = ["LC_ALL", "LC_CTYPE", "LANG"]
+        .iter()
+        .find_map(|k| var(k).filter(|v| !v.is_empty()))
+        .unwrap_or_default()
+        .to_ascii_lowercase();
+    let utf8 = locale.contains("utf-8") || locale.contains("utf8");
+    let term = var("TERM").unwrap_or_default();
+    let base = term.split('-').next().unwrap_or_default();
+    Caps {
+        ascii: !utf8 || PLAIN_TERMS.contains(&base),
+        mono: MONO_TERMS.contains(&base),
+    }
 }
 
 impl Look {
@@ -133,6 +170,13 @@ impl Look {
 
     /// Replaces what is left of Unicode (borders, axes drawn by widgets) with ASCII.
     pub fn finish(&self, buf: &mut Buffer) {
+        if self.mono {
+            for cell in &mut buf.content {
+                cell.fg = Color::Reset;
+                cell.bg = Color::Reset;
+                cell.modifier.remove(Modifier::DIM);
+            }
+        }
         if !self.ascii {
             return;
         }
@@ -149,9 +193,46 @@ impl Look {
                 }
                 '\u{2800}'..='\u{28ff}' => ".",
                 '•' | '●' => "o",
-                _ => "?",
+                // Anything that slipped past [`Look::t`]: a mark, never a `?` that reads
+                // like part of the text.
+                '·' => ".",
+                '…' => ".",
+                '–' | '—' | '−' => "-",
+                _ => "#",
             };
             cell.set_symbol(plain);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn caps(vars: &[(&str, &str)]) -> Caps {
+        detect(|k| {
+            vars.iter()
+                .find(|(name, _)| *name == k)
+                .map(|(_, v)| v.to_string())
+        })
+    }
+
+    #[test]
+    fn the_locale_and_term_choose_ascii_and_colour() {
+        let utf8 = [("LANG", "en_GB.UTF-8"), ("TERM", "xterm-256color")];
+        assert_eq!(caps(&utf8), Caps::default());
+        assert!(caps(&[("LANG", "C"), ("TERM", "xterm")]).ascii);
+        assert!(
+            caps(&[("TERM", "xterm")]).ascii,
+            "no locale is the C locale"
+        );
+        // LC_ALL wins over LANG, LC_CTYPE over LANG.
+        assert!(caps(&[("LC_ALL", "POSIX"), ("LANG", "en_US.UTF-8")]).ascii);
+        assert!(!caps(&[("LC_CTYPE", "C.utf8"), ("LANG", "C")]).ascii);
+        for term in ["vt100", "linux", "dumb"] {
+            let c = caps(&[("LANG", "C.UTF-8"), ("TERM", term)]);
+            assert!(c.ascii, "{term}");
+            assert_eq!(c.mono, term != "linux", "{term}");
         }
     }
 }

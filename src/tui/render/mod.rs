@@ -20,7 +20,10 @@ use ratatui::style::{Color, Style};
 use ratatui::widgets::{Paragraph, Wrap};
 
 pub fn draw(frame: &mut Frame, app: &App) {
-    let look = Look { ascii: app.ascii };
+    let look = Look {
+        ascii: app.ascii,
+        mono: app.mono,
+    };
     let area = frame.area();
     if !layout::fits(area) {
         too_small(frame, area, look);

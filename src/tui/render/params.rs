@@ -60,6 +60,35 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, look: Look, pane: usize)
     frame.render_widget(Paragraph::new(lines), inner);
 }
 
+/// A field's label on screen, and the shorter one a narrow pane shows instead of cutting
+/// it. `model` and `solver` are named as their keys are (`run.model`, `run.solver`), as the
+/// keys `m` and the CLI name them.
+pub fn labels(field: &Field) -> (&'static str, &'static str) {
+    let short = match field.key {
+        "run.model" => return ("model", "model"),
+        "run.solver" => return ("solver", "solver"),
+        "rocket.cp_cm_offset_m" => "offset a",
+        "rocket.lift_slope_per_rad" => "lift C_Lα",
+        "rocket.friction_drag" => "drag C_D0",
+        "rocket.induced_drag_factor" => "induced K",
+        "initial.alpha_deg" => "attack α₀",
+        "initial.alpha_rate_deg_s" => "rate α̇₀",
+        "initial.flight_path_deg" => "path γ₀",
+        "initial.x_m" => "X₀",
+        "initial.altitude_m" => "Z₀",
+        "run.output_step_s" => "out step",
+        "run.rtol" => "rtol",
+        "run.atol" => "atol",
+        "run.stop_at_ground" => "stop at 0",
+        "aero.model" => "coeffs",
+        "atmosphere.model" => "atmos",
+        "atmosphere.density_kg_m3" => "density",
+        "description" => "about",
+        _ => field.label,
+    };
+    (field.label, short)
+}
+
 fn row<'a>(
     app: &App,
     look: Look,
@@ -68,14 +97,29 @@ fn row<'a>(
     selected: bool,
     editing: Option<&LineEdit>,
 ) -> Line<'a> {
-    let label = fit(&look.t(field.label), label_width);
+    let (full, short) = labels(field);
+    let full = look.t(full);
+    let label = if full.chars().count() <= label_width {
+        full.into_owned()
+    } else {
+        fit(&look.t(short), label_width)
+    };
     let mut spans = vec![Span::raw(format!("{label:<label_width$} "))];
     match editing {
         Some(line) => spans.extend(edit_spans(line, room)),
         None => {
-            spans.push(Span::raw(value_text(app, field)));
-            if !field.unit.is_empty() {
-                spans.push(Span::styled(format!(" {}", look.t(field.unit)), look.dim()));
+            let value = look.t(&value_text(app, field)).into_owned();
+            let unit = look.t(field.unit);
+            // The unit goes first when both do not fit: the value is never cut short.
+            let with_unit = value.chars().count() + 1 + unit.chars().count() <= room;
+            let value = if value.chars().count() > room {
+                fit(&value, room)
+            } else {
+                value
+            };
+            spans.push(Span::raw(value));
+            if !unit.is_empty() && with_unit {
+                spans.push(Span::styled(format!(" {unit}"), look.dim()));
             }
         }
     }

@@ -56,27 +56,72 @@ pub fn draw(frame: &mut Frame, area: Rect, look: Look, axes: &Axes, series: &[Se
         })
         .collect();
     // The name and unit take the middle label: an axis title would sit inside the plot
-    // and hide what is drawn there (the impact, at the trajectory's bottom right).
-    let axis = |title: &str, [lo, hi]: [f64; 2]| {
-        Axis::default().bounds([lo, hi]).labels([
-            Span::raw(tick(lo, hi - lo)),
-            Span::styled(look.t(title).into_owned(), look.dim()),
-            Span::raw(tick(hi, hi - lo)),
-        ])
+    // and hide what is drawn there (the impact, at the trajectory's bottom right). Where the
+    // chart is too small for the middle label beside the ticks, it moves to the title, so
+    // that no label is ever drawn over a tick.
+    let x_ticks = [
+        tick(axes.x[0], axes.x[1] - axes.x[0]),
+        tick(axes.x[1], axes.x[1] - axes.x[0]),
+    ];
+    let y_ticks = [
+        tick(axes.y[0], axes.y[1] - axes.y[0]),
+        tick(axes.y[1], axes.y[1] - axes.y[0]),
+    ];
+    let x_title = look.t(axes.x_title).into_owned();
+    let y_title = look.t(axes.y_title).into_owned();
+    let width = |s: &str| s.chars().count() as u16;
+    let inner_width = area.width.saturating_sub(2);
+    // As ratatui lays labels out: the y labels take at most a third of the width, the x
+    // labels a third of the plot each, less a space.
+    let fit_y = |t: &str| area.height >= 7 && width(t) <= inner_width / 3;
+    let y_title = shortest_fitting(&y_title, fit_y);
+    let y_label_width = y_ticks
+        .iter()
+        .map(|t| width(t))
+        .chain(y_title.iter().map(|t| width(t)))
+        .max()
+        .unwrap_or(0);
+    let third = inner_width.saturating_sub(y_label_width + 1) / 3;
+    let fit_x = |t: &str| width(t) < third;
+    let x_title = shortest_fitting(&x_title, fit_x);
+    let (x_fits, y_fits) = (x_title.is_some(), y_title.is_some());
+    let x_title = x_title.unwrap_or_default();
+    let y_title = y_title.unwrap_or_default();
+    let axis = |ticks: &[String; 2], title: &str, fits: bool, [lo, hi]: [f64; 2]| {
+        let mut labels = vec![Span::raw(ticks[0].clone())];
+        if fits {
+            labels.push(Span::styled(title.to_string(), look.dim()));
+        }
+        labels.push(Span::raw(ticks[1].clone()));
+        Axis::default().bounds([lo, hi]).labels(labels)
     };
     let mut title = vec![Span::styled(
         format!(" {} ", look.t(axes.title)),
         look.title(),
     )];
+    for (name, fits) in [(axes.y_title, y_fits), (axes.x_title, x_fits)] {
+        if !fits {
+            title.push(Span::styled(format!("{} ", look.t(name)), look.dim()));
+        }
+    }
     for (name, style) in &axes.legend {
         title.push(Span::styled(format!("{} ", look.t(name)), *style));
     }
     let chart = Chart::new(datasets)
         .block(Block::bordered().title(Line::from(title)))
-        .x_axis(axis(axes.x_title, axes.x))
-        .y_axis(axis(axes.y_title, axes.y))
+        .x_axis(axis(&x_ticks, &x_title, x_fits, axes.x))
+        .y_axis(axis(&y_ticks, &y_title, y_fits, axes.y))
         .legend_position(None);
     frame.render_widget(chart, area);
+}
+
+/// An axis name as it fits: whole (`α (deg)`), its unit alone (`(deg)`), or not at all.
+fn shortest_fitting(title: &str, fits: impl Fn(&str) -> bool) -> Option<String> {
+    let unit = title.find(" (").map(|i| &title[i + 1..]);
+    std::iter::once(title)
+        .chain(unit)
+        .find(|t| fits(t))
+        .map(str::to_string)
 }
 
 /// The smallest and largest of `values`, widened when they coincide.
@@ -113,8 +158,8 @@ pub fn bounds(values: impl Iterator<Item = f64>, pad: f64) -> [f64; 2] {
 /// An axis label with as many decimals as the axis span needs.
 pub fn tick(v: f64, span: f64) -> String {
     let v = if v.abs() < 1e-9 * span.abs() { 0.0 } else { v };
-    if v.abs() >= 1e5 {
-        format!("{v:.2e}")
+    if v.abs() >= 1e4 {
+        crate::tui::values::compact(v)
     } else if span >= 20.0 {
         format!("{v:.0}")
     } else if span >= 2.0 {

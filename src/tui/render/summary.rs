@@ -176,13 +176,45 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, look: Look) {
     if let Some(p) = &app.pinned {
         columns.push((p.label.clone(), values(&p.run), look.dim()));
     }
-    let rows = LABELS.iter().enumerate().map(|(r, label)| {
-        let mut cells = vec![Span::styled(look.t(label).into_owned(), look.dim())];
-        for (_, col, style) in &columns {
-            cells.push(Span::styled(look.t(&col[r]).into_owned(), *style));
-        }
-        Row::new(cells)
-    });
+    // A short pane shows the first rows and says how many it leaves out.
+    let header_lines = match (columns.len() > 1, app.pinned.is_some()) {
+        (false, _) => 0,
+        (true, pinned) => 1 + pinned as u16,
+    };
+    let room = usize::from(table_area.height.saturating_sub(header_lines));
+    let shown_rows = if room < LABELS.len() {
+        room.saturating_sub(1)
+    } else {
+        LABELS.len()
+    };
+    let rows: Vec<Row> = LABELS
+        .iter()
+        .enumerate()
+        .take(shown_rows)
+        .map(|(r, label)| {
+            let mut cells = vec![Span::styled(look.t(label).into_owned(), look.dim())];
+            for (_, col, style) in &columns {
+                cells.push(Span::styled(look.t(&col[r]).into_owned(), *style));
+            }
+            Row::new(cells)
+        })
+        .collect();
+    let table_area = if shown_rows < LABELS.len() && room > 0 {
+        let hidden = LABELS.len() - shown_rows;
+        let note = format!("… {hidden} more rows: a taller window");
+        let [table, bottom] =
+            Layout::vertical([Constraint::Fill(1), Constraint::Length(1)]).areas(table_area);
+        frame.render_widget(
+            Paragraph::new(Span::styled(
+                look.t(&note).into_owned(),
+                Style::default().fg(Color::Yellow),
+            )),
+            bottom,
+        );
+        table
+    } else {
+        table_area
+    };
     let mut widths = vec![Constraint::Length(LABEL_WIDTH)];
     widths.extend(columns.iter().map(|_| Constraint::Fill(1)));
     let mut table = Table::new(rows, widths).column_spacing(1);
