@@ -1,5 +1,6 @@
 //! Edit → redrawn screen: a nudge of α₀ goes through the solver thread (both roots
-//! overlaid, so two runs) and back, and the whole 120×40 screen is drawn. Target: ≤ 20 ms.
+//! overlaid, so two runs) and back, and the whole 120×40 screen is drawn with a pinned run
+//! beside them. Target: within one 16 ms frame.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
@@ -26,6 +27,15 @@ fn edit_to_screen(c: &mut Criterion) {
         // The second pane's first field is α₀; `b` overlays both roots.
         tui::keys::handle(&mut app, KeyEvent::new(KeyCode::Tab, KeyModifiers::NONE));
         press(&mut app, 'b');
+        // The run before any edit is pinned (`o`), drawn under the two roots in every chart.
+        worker.submit(app.take_job().expect("the first solve"));
+        while app.solving {
+            if let Event::Solved(s) = inbox.recv().unwrap() {
+                app.accept(s);
+            }
+        }
+        press(&mut app, 'o');
+        assert!(app.pinned.is_some());
         let mut round_trip = |app: &mut App, key: char| {
             press(app, key);
             worker.submit(app.take_job().expect("an edit asks for a solve"));
@@ -42,13 +52,16 @@ fn edit_to_screen(c: &mut Criterion) {
                 .unwrap();
         };
         let mut up = true;
-        c.bench_function(&format!("edit to screen, both roots, {preset}"), |b| {
-            b.iter(|| {
-                // Up and down in turn, so every iteration solves the same two states.
-                round_trip(&mut app, if up { '+' } else { '-' });
-                up = !up;
-            })
-        });
+        c.bench_function(
+            &format!("edit to screen, both roots, pinned, {preset}"),
+            |b| {
+                b.iter(|| {
+                    // Up and down in turn, so every iteration solves the same two states.
+                    round_trip(&mut app, if up { '+' } else { '-' });
+                    up = !up;
+                })
+            },
+        );
         assert_eq!(app.shown.as_ref().unwrap().runs.len(), 2);
     }
 }
