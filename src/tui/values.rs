@@ -51,6 +51,14 @@ pub fn compact(v: f64) -> String {
     }
 }
 
+/// `lo…hi` of a range, an end that is float dust beside the other shown as 0
+/// (`0 … 6.77`, not `1.382e-16 … 6.77`).
+pub fn range(lo: f64, hi: f64, between: &str) -> String {
+    let scale = lo.abs().max(hi.abs());
+    let clean = |v: f64| if v.abs() < 1e-9 * scale { 0.0 } else { v };
+    format!("{}{between}{}", compact(clean(lo)), compact(clean(hi)))
+}
+
 /// `1.500` as `1.5`, `2.000` as `2`; integers stay as they are.
 fn trim_zeros(text: &str) -> String {
     if text.contains('.') {
@@ -121,5 +129,6 @@ mod tests {
                 "400"
             ]
         );
+        assert_eq!(range(-5.837, 1.382e-16, " … "), "-5.837 … 0");
     }
 }

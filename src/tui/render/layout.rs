@@ -112,8 +112,9 @@ pub struct SweepAreas {
     pub trajectory: Option<Rect>,
 }
 
-/// The charts under the sweep table keep at least this many rows.
-const SWEEP_CHART_MIN_HEIGHT: u16 = 7;
+/// The charts under the sweep table keep at least this many rows (six of plot); the table
+/// scrolls to its selected row when that leaves it short.
+const SWEEP_CHART_MIN_HEIGHT: u16 = 10;
 /// From this width on, the trajectory sits beside α(t) under the sweep table.
 const SWEEP_TRAJECTORY_WIDTH: u16 = 100;
 
@@ -122,7 +123,7 @@ pub fn sweep(body: Rect, table_lines: u16) -> SweepAreas {
     let room = body
         .height
         .saturating_sub(SWEEP_CHART_MIN_HEIGHT)
-        .max(body.height / 2);
+        .max(body.height * 2 / 5);
     let [table, charts] = Layout::vertical([
         Constraint::Length((table_lines + 2).min(room)),
         Constraint::Fill(1),

@@ -2,7 +2,7 @@
 
 use super::look::Look;
 use crate::tui::app::{App, short_source};
-use crate::tui::values::compact;
+use crate::tui::values::{compact, range};
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::{Color, Modifier, Style};
@@ -84,9 +84,7 @@ fn values(run: &Run) -> [String; LABELS.len()] {
             _ => "–".into(),
         },
         match (m.alpha_rate_min_rad_s, m.alpha_rate_max_rad_s) {
-            (Some(lo), Some(hi)) => {
-                format!("{}…{}", compact(lo.to_degrees()), compact(hi.to_degrees()))
-            }
+            (Some(lo), Some(hi)) => range(lo.to_degrees(), hi.to_degrees(), "…"),
             _ => "–".into(),
         },
         compact(s.alpha_acc_max_rad_s2.to_degrees()),

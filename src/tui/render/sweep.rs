@@ -7,7 +7,7 @@ use super::look::{IMPACT, Look, SELECTED};
 use super::plot::{self, Axes, Series};
 use crate::tui::app::App;
 use crate::tui::sweep::SweepView;
-use crate::tui::values::compact;
+use crate::tui::values::{compact, range};
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Rect};
 use ratatui::style::{Color, Modifier, Style};
@@ -73,13 +73,7 @@ fn row_cells(view: &SweepView, row: usize, look: Look) -> [String; 9] {
             let (m, s) = (&run.summary.mode, &run.summary);
             // α̇ and α̈ in degrees, as everywhere else on screen.
             out[3] = match (m.alpha_rate_min_rad_s, m.alpha_rate_max_rad_s) {
-                (Some(lo), Some(hi)) => {
-                    format!(
-                        "{} … {}",
-                        compact(lo.to_degrees()),
-                        compact(hi.to_degrees())
-                    )
-                }
+                (Some(lo), Some(hi)) => range(lo.to_degrees(), hi.to_degrees(), " … "),
                 _ => out[3].clone(),
             };
             out[4] = compact(s.alpha_acc_max_rad_s2.to_degrees());
