@@ -32,7 +32,7 @@ const LABELS: [&str; 13] = [
 ];
 const LABEL_WIDTH: u16 = 18;
 /// Room for the widest value (`0.014…0.119`, `FRM->OM 123s`).
-const VALUE_WIDTH: u16 = 12;
+const VALUE_WIDTH: u16 = 13;
 const FAILURE_LINES: u16 = 2;
 
 /// Lines the pane would like inside its border.
@@ -95,6 +95,32 @@ fn values(run: &Run) -> [String; LABELS.len()] {
         tumble_core::report::name(&s.analytic.case),
         s.analytic.epsilon_bar.map_or_else(|| "∞".into(), compact),
     ]
+}
+
+/// A label as it fits [`LABEL_WIDTH`]: ASCII spells α̇ as `alpha'`, too long for the
+/// column, so its labels say what the symbols mean instead.
+fn shown_label(label: &str, look: Look) -> String {
+    let ascii = match label {
+        "centre±ampl (deg)" => "centre+-amp (deg)",
+        "α̇ range (deg/s)" => "rate range (deg/s)",
+        "max |α̈| (deg/s²)" => "max |acc| (deg/s2)",
+        "impact γ_w (deg)" => "impact gam_w (deg)",
+        other => other,
+    };
+    if look.ascii {
+        look.t(ascii).into_owned()
+    } else {
+        look.t(label).into_owned()
+    }
+}
+
+/// A value in [`VALUE_WIDTH`]: in ASCII a range's `…` is `..`, not `...`.
+fn shown_value(value: &str, look: Look) -> String {
+    if look.ascii {
+        look.t(&value.replace('…', "..")).into_owned()
+    } else {
+        look.t(value).into_owned()
+    }
 }
 
 fn millis(d: Duration) -> String {
@@ -190,9 +216,9 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, look: Look) {
         .enumerate()
         .take(shown_rows)
         .map(|(r, label)| {
-            let mut cells = vec![Span::styled(look.t(label).into_owned(), look.dim())];
+            let mut cells = vec![Span::styled(shown_label(label, look), look.dim())];
             for (_, col, style) in &columns {
-                cells.push(Span::styled(look.t(&col[r]).into_owned(), *style));
+                cells.push(Span::styled(shown_value(&col[r], look), *style));
             }
             Row::new(cells)
         })
