@@ -55,9 +55,10 @@ pub const NOTES: &[&str] = &[
     "ε̄ = -ε C_D0² / C_Mα, at release: 0 < ε̄ < 8 oscillates (every real rocket, about \
      1.9e-6 for Ariane 5), ε̄ ≥ 8 turns without oscillating, ε̄ < 0 is statically unstable; \
      small-angle case names which.",
-    "α̇ (shown α' where a terminal cannot draw the dot) is the pitch rate, in deg/s \
-     everywhere; α̈ (α'') in deg/s². model is run.model: reduced (the source's closed \
-     form, with a root of α‴ to choose: plus, or minus *) or direct (no root).",
+    "α' and α'' are the pitch rate dα/dt and d²α/dt², written with dots over the α in the \
+     CLI (terminals disagree on the width of a dot over a letter): deg/s and deg/s² \
+     everywhere. model is run.model: reduced (the source's closed form, with a root of α‴ \
+     to choose: plus, or minus *) or direct (no root).",
     "Inertia: the default I = mR²/2 is the source's choice (auto). For a realistic pitch \
      inertia set rocket.inertia_kg_m2, e.g. m(R²/4 + l²/12) ≈ 1.67e8 kg·m² for Ariane 5 \
      (oscillations about 7.6× slower); type auto or nothing to go back.",

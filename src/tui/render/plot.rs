@@ -104,8 +104,21 @@ pub fn draw(frame: &mut Frame, area: Rect, look: Look, axes: &Axes, series: &[Se
             title.push(Span::styled(format!("{} ", look.t(name)), look.dim()));
         }
     }
+    // Legend entries as they fit the top border: whole, else their first word (`pinned`
+    // for `pinned ariane5-frm`), else none; the curves' names come first.
+    let room = usize::from(area.width.saturating_sub(2));
+    let mut used: usize = title.iter().map(|s| s.content.chars().count()).sum();
     for (name, style) in &axes.legend {
-        title.push(Span::styled(format!("{} ", look.t(name)), *style));
+        let name = look.t(name);
+        let first = name.split(' ').next().unwrap_or_default();
+        let entry = [name.as_ref(), first]
+            .into_iter()
+            .map(|n| format!("{n} "))
+            .find(|e| used + e.chars().count() <= room);
+        if let Some(entry) = entry {
+            used += entry.chars().count();
+            title.push(Span::styled(entry, *style));
+        }
     }
     let chart = Chart::new(datasets)
         .block(Block::bordered().title(Line::from(title)))
