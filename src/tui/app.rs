@@ -8,7 +8,7 @@ use super::variant::{Overlay, Variant};
 use super::worker::{Job, Solved};
 use std::path::PathBuf;
 use std::time::Duration;
-use tumble_core::model::Inputs;
+use tumble_core::model::{Inputs, ModelKind};
 use tumble_core::preset::fields::{self, Field, Kind, Section};
 use tumble_core::preset::{InputError, validate};
 use tumble_core::sim::Run;
@@ -29,6 +29,32 @@ pub fn section_title(s: Section) -> &'static str {
     }
 }
 
+/// A preset's name, or a file's stem: what legends call a run.
+pub fn short_source(source: &str) -> String {
+    std::path::Path::new(source)
+        .file_stem()
+        .and_then(|s| s.to_str())
+        .unwrap_or(source)
+        .to_string()
+}
+
+/// Only the reduced model solves for α‴ and so has two roots to choose from.
+pub fn model_has_root(model: ModelKind) -> bool {
+    model == ModelKind::Reduced
+}
+
+/// Words that unset an optional number, as the pane shows it (`auto …`) or left empty,
+/// become the `default` the preset table takes.
+fn unset_words(key: &str, text: &str) -> String {
+    let optional = fields::find(key).is_ok_and(|f| matches!(f.kind, Kind::OptionalNumber { .. }));
+    let t = text.trim();
+    if optional && (t.is_empty() || t == "auto" || t.starts_with("auto ")) {
+        "default".into()
+    } else {
+        text.to_string()
+    }
+}
+
 pub fn pane_fields(s: Section) -> impl Iterator<Item = &'static Field> {
     fields::FIELDS.iter().filter(move |f| f.section == s)
 }
@@ -46,6 +72,8 @@ pub enum Mode {
         selected: usize,
     },
     SaveAs(LineEdit),
+    /// `W`: the values to sweep the selected field over, typed as a list or a range.
+    SweepValues(LineEdit),
     ExportAs(LineEdit),
     /// Waiting for y/n before replacing an existing file.
     Overwrite {
@@ -74,14 +102,26 @@ impl Shown {
     }
 }
 
+/// A run kept on screen for comparison (`o`), whatever is edited or loaded after.
+#[derive(Debug, Clone)]
+pub struct Pinned {
+    /// The preset and model it came from, for legends and the summary's header.
+    pub label: String,
+    pub run: Run,
+}
+
 pub struct App {
     pub inputs: Inputs,
     /// The preset name or path the inputs came from.
     pub source: String,
-    undo: Vec<Inputs>,
+    /// Earlier inputs with the name they came from, so that undoing a preset load also
+    /// gives the header its old name back.
+    undo: Vec<(Inputs, String)>,
     pub pane: usize,
     pub cursor: [usize; SECTIONS.len()],
     pub mode: Mode,
+    /// How far the help's notes are scrolled (↑↓ inside help).
+    pub help_scroll: u16,
     pub overlay: Overlay,
     pub generation: u64,
     pub solving: bool,
@@ -90,9 +130,12 @@ pub struct App {
     pub failure: Option<String>,
     pub status: Option<Status>,
     pub anim: Option<Anim>,
+    pub pinned: Option<Pinned>,
     /// The sweep view (`w`) and its background work.
     pub sweep: Sweeps,
     pub ascii: bool,
+    /// No colours: the terminal has none.
+    pub mono: bool,
     pub quit: bool,
     job: Option<Job>,
 }
@@ -106,6 +149,7 @@ impl App {
             pane: 0,
             cursor: [0; SECTIONS.len()],
             mode: Mode::Normal,
+            help_scroll: 0,
             overlay: Overlay::Single,
             generation: 0,
             solving: false,
@@ -113,8 +157,10 @@ impl App {
             failure: None,
             status: None,
             anim: None,
+            pinned: None,
             sweep: Sweeps::default(),
             ascii,
+            mono: false,
             quit: false,
             job: None,
         };
@@ -159,7 +205,7 @@ impl App {
     /// Sets one key from typed text, or refuses it with the rule it broke.
     pub fn set_field(&mut self, key: &str, text: &str) -> Result<(), InputError> {
         let mut candidate = self.inputs.clone();
-        fields::set(&mut candidate, key, text)?;
+        fields::set(&mut candidate, key, &unset_words(key, text))?;
         validate(&candidate)?;
         self.replace_inputs(candidate);
         if let Ok(field) = fields::find(key) {
@@ -216,8 +262,9 @@ impl App {
 
     pub fn undo(&mut self) {
         match self.undo.pop() {
-            Some(previous) => {
+            Some((previous, source)) => {
                 self.inputs = previous;
+                self.source = source;
                 self.request_solve();
                 self.say("undone");
             }
@@ -231,7 +278,7 @@ impl App {
             return;
         }
         let old = std::mem::replace(&mut self.inputs, inputs);
-        self.undo.push(old);
+        self.undo.push((old, self.source.clone()));
         if self.undo.len() > UNDO_DEPTH {
             self.undo.remove(0);
         }
@@ -243,6 +290,32 @@ impl App {
         let now = fields::display(&self.inputs, key).unwrap_or_default();
         let i = choices.iter().position(|c| *c == now).unwrap_or(0) as i32;
         choices[(i + steps).rem_euclid(choices.len() as i32) as usize].to_string()
+    }
+
+    /// `o`: pins the run on screen for comparison, or clears the pin.
+    pub fn toggle_pin(&mut self) {
+        if self.pinned.take().is_some() {
+            return self.say("pin cleared");
+        }
+        if self.solving || self.failure.is_some() {
+            return self.complain("o pins a finished run: wait for this one, or undo (u)");
+        }
+        let Some(run) = self.shown.as_ref().and_then(Shown::primary) else {
+            return self.complain("nothing to pin yet: no run has finished");
+        };
+        let label = short_source(&self.source);
+        self.pinned = Some(Pinned {
+            label: label.clone(),
+            run: run.clone(),
+        });
+        self.say(format!(
+            "pinned {label}: drawn dimmed, kept through edits (o clears)"
+        ));
+    }
+
+    /// Whether the current model has a root of α‴ to choose: only the reduced one does.
+    pub fn has_root(&self) -> bool {
+        model_has_root(self.inputs.run.model)
     }
 
     /// `r` and `m`: the next choice of a key, wherever the cursor is.

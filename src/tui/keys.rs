@@ -1,6 +1,6 @@
 //! What each key does, by mode. The help overlay (render/help.rs) lists the same keys.
 
-use super::anim::{Anim, SCRUB_STEP_S};
+use super::anim::Anim;
 use super::app::{App, Mode, Shown};
 use super::files;
 use super::line_edit::LineEdit;
@@ -36,6 +36,7 @@ pub fn handle(app: &mut App, key: KeyEvent) {
         Mode::Presets { items, selected } => presets(app, key, items, selected),
         Mode::SaveAs(line) => prompt(app, key, line, Mode::SaveAs, save),
         Mode::ExportAs(line) => prompt(app, key, line, Mode::ExportAs, export),
+        Mode::SweepValues(line) => prompt(app, key, line, Mode::SweepValues, sweep::start_typed),
         Mode::Overwrite { path, contents } => match key.code {
             KeyCode::Char('y' | 'Y') => write(app, &path, &contents),
             KeyCode::Char('n' | 'N') | KeyCode::Esc => {
@@ -54,7 +55,10 @@ fn normal(app: &mut App, key: KeyEvent) {
     let times = if shift { BIG_NUDGE } else { 1 };
     match key.code {
         KeyCode::Char('q') => app.quit = true,
-        KeyCode::Char('?') => app.mode = Mode::Help,
+        KeyCode::Char('?') => {
+            app.help_scroll = 0;
+            app.mode = Mode::Help;
+        }
         KeyCode::Up | KeyCode::Char('k') => app.move_cursor(-1),
         KeyCode::Down | KeyCode::Char('j') => app.move_cursor(1),
         KeyCode::Tab => app.next_pane(1),
@@ -67,7 +71,11 @@ fn normal(app: &mut App, key: KeyEvent) {
         KeyCode::PageUp => app.nudge(1, BIG_NUDGE),
         KeyCode::PageDown => app.nudge(-1, BIG_NUDGE),
         KeyCode::Char('u') => app.undo(),
+        KeyCode::Char('o') => app.toggle_pin(),
         KeyCode::Char('w') => sweep::start(app),
+        KeyCode::Char('W') => sweep::ask(app),
+        KeyCode::Char('r') if !app.has_root() => no_root(app, "r"),
+        KeyCode::Char('b') if !app.has_root() && app.overlay != Overlay::Roots => no_root(app, "b"),
         KeyCode::Char('r') => app.cycle("run.root"),
         KeyCode::Char('m') => app.cycle("run.model"),
         KeyCode::Char('b') => app.toggle_overlay(Overlay::Roots),
@@ -88,8 +96,8 @@ fn normal(app: &mut App, key: KeyEvent) {
         }
         KeyCode::Char('[') => app.anim.get_or_insert_with(Anim::default).change_speed(-1),
         KeyCode::Char(']') => app.anim.get_or_insert_with(Anim::default).change_speed(1),
-        KeyCode::Left => scrub(app, -SCRUB_STEP_S * times as f64),
-        KeyCode::Right => scrub(app, SCRUB_STEP_S * times as f64),
+        KeyCode::Left => scrub(app, -(times as isize)),
+        KeyCode::Right => scrub(app, times as isize),
         KeyCode::Esc => {
             app.anim = None;
             app.status = None;
@@ -111,9 +119,12 @@ fn sweep_view(app: &mut App, code: KeyCode) {
         KeyCode::Esc => sweep::close(app),
         KeyCode::Char('u') => app.undo(),
         KeyCode::Char('w') => sweep::start(app),
+        KeyCode::Char('W') => sweep::ask(app),
         KeyCode::Char('q') => app.quit = true,
         KeyCode::Char('?') => app.mode = Mode::Help,
-        _ => app.say("in the sweep: ↑↓ pick · Enter sets the value · w sweeps again · Esc closes"),
+        _ => app.say(
+            "in the sweep: ↑↓ pick · Enter sets the value · w sweeps again · W types values · Esc closes",
+        ),
     }
 }
 
@@ -121,18 +132,36 @@ fn primary(app: &App) -> Option<&tumble_core::sim::Run> {
     app.shown.as_ref().and_then(Shown::primary)
 }
 
-fn scrub(app: &mut App, seconds: f64) {
+fn scrub(app: &mut App, steps: isize) {
     let run = app.shown.as_ref().and_then(Shown::primary);
-    app.anim
-        .get_or_insert_with(Anim::default)
-        .scrub(seconds, run);
+    app.anim.get_or_insert_with(Anim::default).scrub(steps, run);
 }
 
+/// `r` and `b` on a model without a root of α‴ would solve the same run twice.
+fn no_root(app: &mut App, key: &str) {
+    let model = fields::display(&app.inputs, "run.model").unwrap_or_default();
+    app.complain(format!(
+        "{key}: model {model} has no root of α‴ to choose (only reduced has one; m changes the model)"
+    ));
+}
+
+/// Any of the keys that open or leave help closes it; `q` too, rather than quitting from
+/// under a reader (Ctrl-C still quits).
 fn help(app: &mut App, key: KeyEvent) {
     match key.code {
-        KeyCode::Char('q') => app.quit = true,
-        KeyCode::Esc | KeyCode::Char('?') | KeyCode::Enter => {}
-        _ => app.mode = Mode::Help,
+        KeyCode::Esc | KeyCode::Char('?' | 'q') | KeyCode::Enter => {}
+        code => {
+            // The notes scroll; the rendering stops at their end.
+            let by: i32 = match code {
+                KeyCode::Down | KeyCode::Char('j') => 1,
+                KeyCode::Up | KeyCode::Char('k') => -1,
+                KeyCode::PageDown | KeyCode::Char(' ') => 10,
+                KeyCode::PageUp => -10,
+                _ => 0,
+            };
+            app.help_scroll = (i32::from(app.help_scroll) + by).clamp(0, 200) as u16;
+            app.mode = Mode::Help;
+        }
     }
 }
 
@@ -140,7 +169,7 @@ fn begin_edit(app: &mut App) {
     let field = app.selected_field();
     let text = match field.kind {
         Kind::OptionalNumber { .. } if fields::number(&app.inputs, field.key).is_none() => {
-            "default".to_string()
+            "auto".to_string()
         }
         _ => fields::display(&app.inputs, field.key).unwrap_or_default(),
     };

@@ -1,12 +1,13 @@
 //! The summary pane: fall mode and its metrics, impact, solver cost, one column per run.
 
 use super::look::Look;
-use crate::tui::app::App;
+use crate::tui::app::{App, short_source};
+use crate::tui::values::{compact, range};
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::{Color, Modifier, Style};
-use ratatui::text::{Line, Span};
-use ratatui::widgets::{Block, Paragraph, Row, Table, Wrap};
+use ratatui::text::{Line, Span, Text};
+use ratatui::widgets::{Block, Cell, Paragraph, Row, Table, Wrap};
 use std::time::Duration;
 use tumble_core::report::cells::opt;
 use tumble_core::sim::Run;
@@ -19,11 +20,11 @@ const LABELS: [&str; 13] = [
     "impact t (s)",
     "impact X (m)",
     "period (s)",
-    "centre±ampl (°)",
-    "α̇ range (rad/s)",
-    "max |α̈| (rad/s²)",
-    "impact V (m/s)",
-    "impact γ (°)",
+    "centre±ampl (deg)",
+    "α̇ range (deg/s)",
+    "max |α̈| (deg/s²)",
+    "impact V_w (m/s)",
+    "impact γ_w (deg)",
     "steps (rejected)",
     "RHS evaluations",
     "small-angle case",
@@ -31,12 +32,15 @@ const LABELS: [&str; 13] = [
 ];
 const LABEL_WIDTH: u16 = 18;
 /// Room for the widest value (`0.014…0.119`, `FRM->OM 123s`).
-const VALUE_WIDTH: u16 = 12;
+const VALUE_WIDTH: u16 = 13;
 const FAILURE_LINES: u16 = 2;
 
 /// Lines the pane would like inside its border.
 pub fn wanted_lines(app: &App) -> u16 {
-    let header = app.shown.as_ref().is_some_and(|s| s.runs.len() > 1) as u16;
+    let header = match (column_count(app), app.pinned.is_some()) {
+        (_, true) => 2,
+        (n, false) => (n > 1) as u16,
+    };
     let failure = if app.failure.is_some() {
         FAILURE_LINES
     } else {
@@ -47,8 +51,12 @@ pub fn wanted_lines(app: &App) -> u16 {
 
 /// Columns the pane would like inside its border: labels plus one column per run.
 pub fn wanted_columns(app: &App) -> u16 {
-    let runs = app.shown.as_ref().map_or(1, |s| s.runs.len().max(1)) as u16;
-    LABEL_WIDTH + runs * (VALUE_WIDTH + 1)
+    LABEL_WIDTH + column_count(app).max(1) as u16 * (VALUE_WIDTH + 1)
+}
+
+/// The runs shown, and the pinned one.
+fn column_count(app: &App) -> usize {
+    app.shown.as_ref().map_or(0, |s| s.runs.len()) + app.pinned.is_some() as usize
 }
 
 fn values(run: &Run) -> [String; LABELS.len()] {
@@ -76,19 +84,43 @@ fn values(run: &Run) -> [String; LABELS.len()] {
             _ => "–".into(),
         },
         match (m.alpha_rate_min_rad_s, m.alpha_rate_max_rad_s) {
-            (Some(lo), Some(hi)) => format!("{lo:.3}…{hi:.3}"),
+            (Some(lo), Some(hi)) => range(lo.to_degrees(), hi.to_degrees(), "…"),
             _ => "–".into(),
         },
-        format!("{:.4}", s.alpha_acc_max_rad_s2),
+        compact(s.alpha_acc_max_rad_s2.to_degrees()),
         impact(|i| format!("{:.1}", i.speed_m_s)),
         impact(|i| format!("{:.1}", i.flight_path_deg)),
         format!("{} ({})", s.stats.steps_accepted, s.stats.steps_rejected),
         s.stats.rhs_evals.to_string(),
         tumble_core::report::name(&s.analytic.case),
-        s.analytic
-            .epsilon_bar
-            .map_or_else(|| "∞".into(), |e| format!("{e:.2e}")),
+        s.analytic.epsilon_bar.map_or_else(|| "∞".into(), compact),
     ]
+}
+
+/// A label as it fits [`LABEL_WIDTH`]: ASCII spells α̇ as `alpha'`, too long for the
+/// column, so its labels say what the symbols mean instead.
+fn shown_label(label: &str, look: Look) -> String {
+    let ascii = match label {
+        "centre±ampl (deg)" => "centre+-amp (deg)",
+        "α̇ range (deg/s)" => "rate range (deg/s)",
+        "max |α̈| (deg/s²)" => "max |acc| (deg/s2)",
+        "impact γ_w (deg)" => "impact gam_w (deg)",
+        other => other,
+    };
+    if look.ascii {
+        look.t(ascii).into_owned()
+    } else {
+        look.t(label).into_owned()
+    }
+}
+
+/// A value in [`VALUE_WIDTH`]: in ASCII a range's `…` is `..`, not `...`.
+fn shown_value(value: &str, look: Look) -> String {
+    if look.ascii {
+        look.t(&value.replace('…', "..")).into_owned()
+    } else {
+        look.t(value).into_owned()
+    }
 }
 
 fn millis(d: Duration) -> String {
@@ -127,7 +159,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, look: Look) {
     if let Some(message) = &app.failure {
         let text = Line::from(vec![
             Span::styled(
-                look.t("✗ run failed: ").into_owned(),
+                look.t("✗ run failed (? shows why in full): ").into_owned(),
                 Style::default().fg(Color::Red).add_modifier(Modifier::BOLD),
             ),
             Span::styled(
@@ -141,36 +173,92 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, look: Look) {
         return;
     };
     let dim = app.failure.is_some();
-    let columns: Vec<[String; LABELS.len()]> = shown.runs.iter().map(|(_, r)| values(r)).collect();
+    let many = shown.runs.len() > 1;
     let value_style = |i: usize| {
         if dim {
             look.dim()
-        } else if shown.runs.len() > 1 {
+        } else if many {
             look.series(i)
         } else {
             Style::default()
         }
     };
-    let rows = LABELS.iter().enumerate().map(|(r, label)| {
-        let mut cells = vec![Span::styled(look.t(label).into_owned(), look.dim())];
-        for (i, col) in columns.iter().enumerate() {
-            cells.push(Span::styled(look.t(&col[r]).into_owned(), value_style(i)));
-        }
-        Row::new(cells)
-    });
+    // (header, values, style): the runs shown, then the pinned run, dimmed.
+    let mut columns: Vec<(String, [String; LABELS.len()], Style)> = shown
+        .runs
+        .iter()
+        .enumerate()
+        .map(|(i, (variant, r))| {
+            let name = if many {
+                shown.overlay.label(*variant)
+            } else {
+                short_source(&app.source)
+            };
+            (name, values(r), value_style(i))
+        })
+        .collect();
+    if let Some(p) = &app.pinned {
+        columns.push((p.label.clone(), values(&p.run), look.dim()));
+    }
+    // A short pane shows the first rows and says how many it leaves out.
+    let header_lines = match (columns.len() > 1, app.pinned.is_some()) {
+        (false, _) => 0,
+        (true, pinned) => 1 + pinned as u16,
+    };
+    let room = usize::from(table_area.height.saturating_sub(header_lines));
+    let shown_rows = if room < LABELS.len() {
+        room.saturating_sub(1)
+    } else {
+        LABELS.len()
+    };
+    let rows: Vec<Row> = LABELS
+        .iter()
+        .enumerate()
+        .take(shown_rows)
+        .map(|(r, label)| {
+            let mut cells = vec![Span::styled(shown_label(label, look), look.dim())];
+            for (_, col, style) in &columns {
+                cells.push(Span::styled(shown_value(&col[r], look), *style));
+            }
+            Row::new(cells)
+        })
+        .collect();
+    let table_area = if shown_rows < LABELS.len() && room > 0 {
+        let hidden = LABELS.len() - shown_rows;
+        let note = format!("… {hidden} more rows: a taller window");
+        let [table, bottom] =
+            Layout::vertical([Constraint::Fill(1), Constraint::Length(1)]).areas(table_area);
+        frame.render_widget(
+            Paragraph::new(Span::styled(
+                look.t(&note).into_owned(),
+                Style::default().fg(Color::Yellow),
+            )),
+            bottom,
+        );
+        table
+    } else {
+        table_area
+    };
     let mut widths = vec![Constraint::Length(LABEL_WIDTH)];
     widths.extend(columns.iter().map(|_| Constraint::Fill(1)));
     let mut table = Table::new(rows, widths).column_spacing(1);
-    if shown.runs.len() > 1 {
-        let mut header = vec![Span::raw("")];
-        for (i, (variant, _)) in shown.runs.iter().enumerate() {
-            let name = shown.overlay.label(*variant);
-            header.push(Span::styled(
-                name,
-                value_style(i).add_modifier(Modifier::BOLD),
-            ));
+    if columns.len() > 1 {
+        // With a pin, a second line says which column is which.
+        let pinned = app.pinned.is_some();
+        let last = columns.len() - 1;
+        let mut header = vec![Cell::from("")];
+        for (i, (name, _, style)) in columns.iter().enumerate() {
+            let mut lines = vec![Line::styled(
+                look.t(name).into_owned(),
+                style.add_modifier(Modifier::BOLD),
+            )];
+            if pinned {
+                let note = if i == last { "pinned (o)" } else { "now" };
+                lines.push(Line::styled(note, *style));
+            }
+            header.push(Cell::from(Text::from(lines)));
         }
-        table = table.header(Row::new(header));
+        table = table.header(Row::new(header).height(1 + pinned as u16));
     }
     frame.render_widget(table, table_area);
 }
