@@ -78,7 +78,8 @@ struct JsonRow<'a> {
     param: &'a str,
     value: f64,
     model: ModelKind,
-    root: Root,
+    /// `None` for a model without a root, as the binary's rows have it.
+    root: Option<Root>,
     summary: Option<&'a Summary>,
     #[serde(skip_serializing_if = "Option::is_none")]
     error: Option<String>,
@@ -195,7 +196,7 @@ impl Sweep {
                     param: self.field.key,
                     value: case.value,
                     model: case.model,
-                    root: case.root,
+                    root: case.model.has_root().then_some(case.root),
                     summary: result.as_ref().ok(),
                     error: result.as_ref().err().map(ToString::to_string),
                 })
@@ -230,7 +231,15 @@ impl Sweep {
             PyArray1::from_vec(py, self.cases.iter().map(|c| c.value).collect()),
         )?;
         columns.set_item("model", text(&|c| name(&c.model)))?;
-        columns.set_item("root", text(&|c| name(&c.root)))?;
+        // Empty for a model without a root, as in the binary's CSV.
+        let root = |c: &Case| {
+            if c.model.has_root() {
+                name(&c.root)
+            } else {
+                String::new()
+            }
+        };
+        columns.set_item("root", text(&root))?;
         let modes: Vec<Option<&str>> = self
             .results
             .iter()

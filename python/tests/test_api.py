@@ -11,7 +11,8 @@ import tumble
 
 def test_presets_name_and_describe_the_embedded_presets():
     presets = tumble.presets()
-    assert list(presets) == ["ariane5-frm", "ariane5-om"]
+    assert list(presets) == [
+        "ariane5-frm", "ariane5-om", "ariane5-frm-planar", "light-debris-65km"]
     assert "tumbles" in presets["ariane5-frm"]
     assert tumble.DEFAULT_PRESET == "ariane5-frm"
 
@@ -46,7 +47,7 @@ def test_keys_describe_every_key():
     keys = tumble.keys()
     assert keys["rocket.mass_kg"]["unit"] == "kg"
     assert "must be > 0" in keys["rocket.mass_kg"]["rule"]
-    assert keys["run.model"]["rule"] == "one of reduced, direct"
+    assert keys["run.model"]["rule"] == "one of reduced, direct, planar"
 
 
 def test_run_gives_series_events_and_a_frame():

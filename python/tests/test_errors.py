@@ -88,8 +88,8 @@ BAD_SWEEPS = [
     (dict(param="rocket.mass_kg", values=[1, -5]), ["--param", "rocket.mass_kg", "--values", "1,-5"]),
     (dict(param="initial.alpha_deg", values="1", roots="plus,sideways"),
      ["--param", "initial.alpha_deg", "--values", "1", "--roots", "plus,sideways"]),
-    (dict(param="initial.alpha_deg", values="1", models=["planar"]),
-     ["--param", "initial.alpha_deg", "--values", "1", "--models", "planar"]),
+    (dict(param="initial.alpha_deg", values="1", models=["ballistic"]),
+     ["--param", "initial.alpha_deg", "--values", "1", "--models", "ballistic"]),
     (dict(param="initial.alpha_deg", range="0:60000:1", roots="plus,minus"),
      ["--param", "initial.alpha_deg", "--range", "0:60000:1", "--roots", "plus,minus"]),
 ]

@@ -111,15 +111,17 @@ impl<'a> Rows<'a> {
     pub fn table(&self) -> String {
         let (models, roots) = self.varies;
         let r = &self.base.run;
+        let count = self
+            .cases
+            .iter()
+            .filter(|c| (c.model, c.root) == (self.cases[0].model, self.cases[0].root))
+            .count();
         let mut out = format!(
-            "{}: {} ({}) over {} values; {}{}{}, rtol {:e}\n\n",
+            "{}: {} ({}) over {count} value{}; {}{}{}, rtol {:e}\n\n",
             self.base.name,
             self.field.label,
             self.field.key,
-            self.cases
-                .iter()
-                .filter(|c| (c.model, c.root) == (self.cases[0].model, self.cases[0].root))
-                .count(),
+            if count == 1 { "" } else { "s" },
             if models {
                 String::new()
             } else {
