@@ -9,6 +9,7 @@
 //! [`model`] (inputs and equations), [`sim`] (one run and its analysis), [`preset`] (TOML,
 //! keys and validation), [`sweep`] (many runs), [`report`] (what people and scripts read).
 
+pub mod dispersion;
 pub mod model;
 pub mod preset;
 pub mod report;

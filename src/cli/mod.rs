@@ -3,6 +3,11 @@
 
 mod atmosphere;
 mod map;
+mod mc;
+mod mc_exec;
+mod mc_merge;
+mod mc_plot;
+mod mc_table;
 mod plot;
 mod presets;
 pub mod run;
@@ -45,6 +50,8 @@ pub enum Headless {
     Sweep(sweep::SweepArgs),
     /// Map the fall mode over a grid of two inputs.
     Map(map::MapArgs),
+    /// Disperse inputs around a preset (Monte Carlo) and summarise the impact footprint.
+    Mc(Box<mc::McArgs>),
     /// List the embedded presets.
     Presets,
     /// Print the air density at some altitudes.
@@ -122,6 +129,7 @@ pub fn dispatch(command: Headless) -> Result<(), CliError> {
         Headless::Run(a) => run::run(a),
         Headless::Sweep(a) => sweep::run(a),
         Headless::Map(a) => map::run(a),
+        Headless::Mc(a) => mc::run(*a),
         Headless::Presets => presets::list(),
         Headless::Atmosphere(a) => atmosphere::print(a),
     }

@@ -13,6 +13,8 @@ pub struct Body {
     pub inertia: f64,
     pub aero: Aero,
     pub atmosphere: Atmosphere,
+    /// `atmosphere.density_scale`, a factor on ρ.
+    pub density_scale: f64,
     pub x0: f64,
     pub z0: f64,
 }
@@ -38,6 +40,7 @@ impl Body {
                     density: inputs.atmosphere.density_kg_m3,
                 },
             },
+            density_scale: inputs.atmosphere.density_scale,
             x0: inputs.initial.x_m,
             z0: inputs.initial.altitude_m,
         }
@@ -51,7 +54,7 @@ impl Body {
 
     #[inline]
     pub fn density(&self, t: f64, z: f64) -> f64 {
-        self.atmosphere.density(self.altitude(t, z))
+        self.density_scale * self.atmosphere.density(self.altitude(t, z))
     }
 
     /// q = ρ S l V² / (2I), which is α̈ / C_M.

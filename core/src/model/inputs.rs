@@ -101,6 +101,8 @@ pub struct AtmosphereSettings {
     pub model: AtmosphereKind,
     /// Used by the `constant` model only.
     pub density_kg_m3: f64,
+    /// A factor on the density of either model (1 = the model as it is).
+    pub density_scale: f64,
 }
 
 impl Default for Inputs {
@@ -165,6 +167,7 @@ impl Default for AtmosphereSettings {
         Self {
             model: AtmosphereKind::Ussa76,
             density_kg_m3: 1.225,
+            density_scale: 1.0,
         }
     }
 }

@@ -175,6 +175,7 @@ fields! {
     "aero.model" => aero.model: Choice(&["full-circle", "small-angle"]), Run, "", "coefficients";
     "atmosphere.model" => atmosphere.model: Choice(&["ussa76", "constant"]), Run, "", "atmosphere";
     "atmosphere.density_kg_m3" => atmosphere.density_kg_m3: Number(Rule::Positive { max: 1e4 }, Step::Add(0.05)), Run, "kg/m³", "constant density";
+    "atmosphere.density_scale" => atmosphere.density_scale: Number(Rule::Positive { max: 100.0 }, Step::Times(1.1)), Run, "", "density factor";
     "name" => name: Text, Run, "", "name";
     "description" => description: Text, Run, "", "description";
 }

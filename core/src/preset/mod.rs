@@ -2,6 +2,7 @@
 
 mod error;
 pub mod fields;
+pub mod sections;
 
 pub use error::InputError;
 pub use fields::{FIELDS, Field, validate};
@@ -23,8 +24,11 @@ pub const EMBEDDED: &[(&str, &str)] = &[
 
 pub const DEFAULT_PRESET: &str = "ariane5-frm";
 
-/// Parses and validates a preset; `source_name` names it in error messages.
+/// Parses and validates a preset; `source_name` names it in error messages. Its
+/// `[dispersion]` tables, which only dispersion runs read, are left aside.
 pub fn parse(text: &str, source_name: &str) -> Result<Inputs, InputError> {
+    let (text, _) = sections::split_dispersion(text);
+    let text = text.as_str();
     let inputs: Inputs = toml::from_str(text).map_err(|e| {
         let line = e.span().map_or(1, |s| line_of(text, s.start));
         let source = text
@@ -52,16 +56,20 @@ fn line_of(text: &str, offset: usize) -> usize {
 
 /// An embedded preset by name, or a preset file by path.
 pub fn load(name_or_path: &str) -> Result<Inputs, InputError> {
+    parse(&load_text(name_or_path)?, name_or_path)
+}
+
+/// The text of an embedded preset by name, or of a preset file by path.
+pub fn load_text(name_or_path: &str) -> Result<String, InputError> {
     if let Some((_, text)) = EMBEDDED.iter().find(|(name, _)| *name == name_or_path) {
-        return parse(text, name_or_path);
+        return Ok(text.to_string());
     }
     let path = Path::new(name_or_path);
     if path.exists() || name_or_path.ends_with(".toml") || name_or_path.contains('/') {
-        let text = std::fs::read_to_string(path).map_err(|e| InputError::Unreadable {
+        return std::fs::read_to_string(path).map_err(|e| InputError::Unreadable {
             path: name_or_path.to_string(),
             reason: e.to_string(),
-        })?;
-        return parse(&text, name_or_path);
+        });
     }
     Err(InputError::UnknownPreset {
         name: name_or_path.to_string(),

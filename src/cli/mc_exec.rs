@@ -1,0 +1,191 @@
+//! Runs a dispersion block with a progress bar and Ctrl-C handling, streaming its records
+//! through a writer thread to a temporary file that is renamed over `--out` only once
+//! complete.
+
+use super::CliError;
+use indicatif::{ProgressBar, ProgressStyle};
+use std::io::IsTerminal;
+use std::path::Path;
+use std::sync::Arc;
+use std::sync::atomic::AtomicBool;
+use std::sync::mpsc;
+use std::time::Instant;
+use tumble_core::dispersion::records::{self, Meta, RecordWriter};
+use tumble_core::dispersion::summary::{RunStats, ShardInfo};
+use tumble_core::dispersion::{Accumulator, Header, Outcome, Plan, Shard, Summary};
+use tumble_core::sweep::Control;
+
+/// What to run.
+pub struct Execution {
+    pub preset: String,
+    pub plan: Plan,
+    pub samples: u64,
+    pub shard: Shard,
+}
+
+/// A finished run: its summary and what the table and plots draw from.
+pub struct Done {
+    pub summary: Summary,
+    pub accumulator: Accumulator,
+}
+
+impl Execution {
+    pub fn header(&self) -> Header {
+        let shard = (self.shard.count > 1).then(|| ShardInfo {
+            block: self.shard.label(),
+            first_sample: self.shard.block(self.samples).start,
+            run_samples: self.samples,
+        });
+        Header::new(&self.preset, self.plan.seed, shard, &self.plan.spec)
+    }
+
+    pub fn meta(&self, header: &Header) -> Meta {
+        Meta {
+            preset: self.preset.clone(),
+            inputs: tumble_core::preset::to_toml(&self.plan.base),
+            dispersed: header.dispersed.to_string(),
+            seed: self.plan.seed,
+            samples: self.samples,
+            shard: self.shard,
+            version: env!("CARGO_PKG_VERSION").to_string(),
+            keys: self.plan.spec.names(),
+        }
+    }
+}
+
+/// A progress bar with samples per second and the time left, on a terminal only.
+fn progress(total: u64) -> ProgressBar {
+    if !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let bar = ProgressBar::new(total);
+    if let Ok(style) = ProgressStyle::with_template(
+        "{bar:40} {human_pos}/{human_len} samples, {per_sec}, {elapsed} so far, {eta} left",
+    ) {
+        bar.set_style(style);
+    }
+    bar
+}
+
+/// A flag that the first Ctrl-C sets (a second one ends the process at once).
+fn interrupt_flag() -> Arc<AtomicBool> {
+    let flag = Arc::new(AtomicBool::new(false));
+    let sigint = signal_hook::consts::SIGINT;
+    let sigterm = signal_hook::consts::SIGTERM;
+    for signal in [sigint, sigterm] {
+        let _ = signal_hook::flag::register_conditional_shutdown(signal, 130, Arc::clone(&flag));
+        let _ = signal_hook::flag::register(signal, Arc::clone(&flag));
+    }
+    flag
+}
+
+/// The error of a temporary-file writer: the command's own, or the rename's.
+pub enum Wrapped {
+    Io(std::io::Error),
+    Cli(CliError),
+}
+
+impl From<std::io::Error> for Wrapped {
+    fn from(e: std::io::Error) -> Self {
+        Wrapped::Io(e)
+    }
+}
+
+impl From<CliError> for Wrapped {
+    fn from(e: CliError) -> Self {
+        Wrapped::Cli(e)
+    }
+}
+
+fn write_error(path: &Path, e: std::io::Error) -> CliError {
+    CliError::Write {
+        path: path.display().to_string(),
+        reason: e.to_string(),
+    }
+}
+
+/// Feeds `outcomes` in order to the accumulator and, through a thread, to `writer`.
+pub fn stream_to(
+    writer: Option<Box<dyn RecordWriter + Send>>,
+    produce: impl FnOnce(&mut dyn FnMut(Vec<Outcome>) -> Result<(), CliError>) -> Result<(), CliError>,
+) -> Result<(Accumulator, Option<Box<dyn RecordWriter + Send>>), CliError> {
+    let mut accumulator = Accumulator::default();
+    let Some(mut writer) = writer else {
+        produce(&mut |batch| {
+            batch.iter().for_each(|o| accumulator.add(o));
+            Ok(())
+        })?;
+        return Ok((accumulator, None));
+    };
+    let (send, receive) = mpsc::sync_channel::<Vec<Outcome>>(2);
+    let thread = std::thread::spawn(move || -> std::io::Result<Box<dyn RecordWriter + Send>> {
+        for batch in receive {
+            writer.write(&batch)?;
+        }
+        Ok(writer)
+    });
+    let produced = produce(&mut |batch| {
+        batch.iter().for_each(|o| accumulator.add(o));
+        send.send(batch)
+            .map_err(|_| CliError::Failed("the record writer stopped".into()))
+    });
+    drop(send);
+    let written = thread
+        .join()
+        .map_err(|_| CliError::Failed("the record writer failed".into()))?;
+    produced?;
+    let writer = written.map_err(|e| CliError::Failed(format!("cannot write the records: {e}")))?;
+    Ok((accumulator, Some(writer)))
+}
+
+/// Runs the block, writing records to `out` whole or not at all.
+pub fn execute(run: &Execution, out: Option<&Path>) -> Result<Done, CliError> {
+    let header = run.header();
+    let meta = run.meta(&header);
+    let range = run.shard.block(run.samples);
+    let bar = progress(range.end - range.start);
+    let cancel = interrupt_flag();
+    let control = Control {
+        cancel: &cancel,
+        on_done: &|_| bar.inc(1),
+    };
+    let started = Instant::now();
+    let go = |writer| {
+        stream_to(writer, |sink| {
+            tumble_core::dispersion::run_block::<CliError>(&run.plan, range.clone(), &control, sink)
+        })
+    };
+    let accumulator = match out {
+        None => go(None)?.0,
+        Some(path) => {
+            let format = records::Format::of(path).unwrap_or(records::Format::Parquet);
+            let mut kept = None;
+            tumble_core::report::replace_file(path, |tmp| -> Result<(), Wrapped> {
+                let writer =
+                    records::create(tmp, format, &meta).map_err(|e| write_error(path, e))?;
+                let (acc, writer) = go(Some(writer))?;
+                if let Some(w) = writer {
+                    w.finish().map_err(|e| write_error(path, e))?;
+                }
+                kept = Some(acc);
+                Ok(())
+            })
+            .map_err(|w| match w {
+                Wrapped::Cli(e) => e,
+                Wrapped::Io(e) => write_error(path, e),
+            })?;
+            kept.unwrap_or_default()
+        }
+    };
+    bar.finish_and_clear();
+    let wall = started.elapsed().as_secs_f64();
+    let stats = RunStats {
+        runs_per_s: accumulator.samples as f64 / wall.max(1e-9),
+        rhs_evals: accumulator.rhs_evals,
+        wall_s: wall,
+    };
+    Ok(Done {
+        summary: accumulator.summary(header, stats),
+        accumulator,
+    })
+}

@@ -1,0 +1,84 @@
+//! `tumble mc merge`: checks that record files are the complete, distinct blocks of one run,
+//! then summarises their records in sample order (and writes them merged with `--out`).
+
+use super::CliError;
+use super::mc::{MergeArgs, finish};
+use super::mc_exec::{Done, Wrapped, stream_to};
+use std::time::Instant;
+use tumble_core::dispersion::merge::{Block, check, read_block};
+use tumble_core::dispersion::records::{self, Meta};
+use tumble_core::dispersion::summary::RunStats;
+use tumble_core::dispersion::{Header, Shard};
+
+pub fn run(args: MergeArgs) -> Result<(), CliError> {
+    if let Some(path) = &args.output.out
+        && records::Format::of(path).is_none()
+    {
+        return Err(CliError::Usage(format!(
+            "--out {}: the records go to a .parquet, .csv or .jsonl file",
+            path.display()
+        )));
+    }
+    if let Some(path) = &args.output.plot {
+        super::plot::check_path(path)?;
+    }
+    let started = Instant::now();
+    let blocks: Vec<Block> = args
+        .files
+        .iter()
+        .map(|p| read_block(p))
+        .collect::<Result<_, _>>()?;
+    let blocks = check(blocks)?;
+    let first = &blocks[0].meta;
+    let meta = Meta {
+        shard: Shard::WHOLE,
+        ..first.clone()
+    };
+    let header = Header {
+        preset: first.preset.clone(),
+        seed: first.seed,
+        shard: None,
+        dispersed: serde_json::from_str(&first.dispersed).unwrap_or_default(),
+    };
+    let produce = |sink: &mut dyn FnMut(Vec<_>) -> Result<(), CliError>| {
+        for b in &blocks {
+            sink(b.records.clone())?;
+        }
+        Ok(())
+    };
+    let accumulator = match &args.output.out {
+        None => stream_to(None, produce)?.0,
+        Some(path) => {
+            let format = records::Format::of(path).unwrap_or(records::Format::Parquet);
+            let mut kept = None;
+            tumble_core::report::replace_file(path, |tmp| -> Result<(), Wrapped> {
+                let writer = records::create(tmp, format, &meta)?;
+                let (acc, writer) = stream_to(Some(writer), produce)?;
+                if let Some(w) = writer {
+                    w.finish()?;
+                }
+                kept = Some(acc);
+                Ok(())
+            })
+            .map_err(|w| match w {
+                Wrapped::Cli(e) => e,
+                Wrapped::Io(e) => CliError::Write {
+                    path: path.display().to_string(),
+                    reason: e.to_string(),
+                },
+            })?;
+            kept.unwrap_or_default()
+        }
+    };
+    let wall = started.elapsed().as_secs_f64();
+    let stats = RunStats {
+        runs_per_s: accumulator.samples as f64 / wall.max(1e-9),
+        rhs_evals: 0,
+        wall_s: wall,
+    };
+    let done = Done {
+        summary: accumulator.summary(header, stats),
+        accumulator,
+    };
+    finish(&done, &args.output)
+}
