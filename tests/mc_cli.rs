@@ -393,7 +393,10 @@ fn bad_input_exits_2_with_one_line_naming_it() {
         &["mc", "ariane5-om", "--disperse", "initial.speed_m_s"],
         &["--disperse"],
     );
-    refused(&["mc", "ariane5-om"], &["[dispersion", "--disperse"]);
+    let dir = scratch("plain");
+    let plain = path(&dir, "plain.toml");
+    std::fs::write(&plain, "name = \"plain\"\n").expect("preset");
+    refused(&["mc", &plain], &["[dispersion", "--disperse"]);
     refused(&["mc", FIXTURE, "--shard", "4/4"], &["--shard 4/4"]);
     refused(&["mc", FIXTURE, "--shard", "0/0"], &["--shard 0/0"]);
     refused(&["mc", FIXTURE, "--shard", "a/b"], &["--shard a/b"]);
@@ -427,4 +430,29 @@ fn ctrl_c_stops_cleanly_and_leaves_no_file() {
     assert!(err.contains("cancelled"), "{err}");
     let left: Vec<_> = std::fs::read_dir(&*dir).expect("dir").collect();
     assert!(left.is_empty(), "left behind: {left:?}");
+}
+
+#[test]
+fn the_plot_is_drawn_as_png_or_svg() {
+    let dir = scratch("plot");
+    let (png, svg) = (path(&dir, "fp.png"), path(&dir, "fp.svg"));
+    stdout(&tumble(&["mc", FIXTURE, "--plot", &png]));
+    let file = std::fs::File::open(&png).expect("png written");
+    let decoder = png::Decoder::new(std::io::BufReader::new(file));
+    let info = decoder.read_info().expect("a PNG").info().clone();
+    assert_eq!((info.width, info.height), (1400, 560));
+    // The merge draws the same figure from the records.
+    let pq = path(&dir, "r.parquet");
+    stdout(&tumble(&["mc", FIXTURE, "--out", &pq]));
+    stdout(&tumble(&["mc", "merge", &pq, "--plot", &svg]));
+    let text = std::fs::read_to_string(&svg).expect("svg written");
+    assert!(
+        text.contains("<svg") && text.contains("empirical CDF"),
+        "{}",
+        &text[..200]
+    );
+    refused(
+        &["mc", FIXTURE, "--plot", &path(&dir, "fp.gif")],
+        &["fp.gif"],
+    );
 }

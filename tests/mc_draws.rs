@@ -235,3 +235,19 @@ fn unset_keys_need_an_explicit_centre() {
     )
     .expect("given");
 }
+
+#[test]
+fn every_shipped_dispersion_table_resolves() {
+    for (name, _) in tumble_core::preset::EMBEDDED {
+        let s = tumble_core::dispersion::setup(name, &[], &[], None, None)
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert_eq!((s.samples, s.plan.seed), (1000, 1), "{name}");
+        assert!(s.plan.spec.keys.len() >= 3, "{name}");
+        // Their draws are in the byte-wise order of the names.
+        let names = s.plan.spec.names();
+        assert!(
+            names.windows(2).all(|w| w[0].as_bytes() < w[1].as_bytes()),
+            "{names:?}"
+        );
+    }
+}

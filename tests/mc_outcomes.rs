@@ -5,11 +5,28 @@ use tumble_core::dispersion::summary::RunStats;
 use tumble_core::dispersion::{Accumulator, Header, Outcome, Setup, Shard, run_block, setup};
 use tumble_core::sweep::Control;
 
+/// A shipped preset written to a file without its dispersion table, so that only the keys a
+/// test disperses vary.
+fn plain(preset: &str) -> String {
+    let inputs = tumble_core::preset::load(preset).expect("shipped preset");
+    // One file per call: the tests run at the same time.
+    static NEXT: std::sync::atomic::AtomicU32 = std::sync::atomic::AtomicU32::new(0);
+    let n = NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let path = std::env::temp_dir().join(format!(
+        "tumble-plain-{preset}-{}-{n}.toml",
+        std::process::id()
+    ));
+    std::fs::write(&path, tumble_core::preset::to_toml(&inputs)).expect("written");
+    path.display().to_string()
+}
+
 fn run(preset: &str, set: &[&str], disperse: &[&str], samples: u64) -> (Setup, Vec<Outcome>) {
     let set: Vec<String> = set.iter().map(|s| s.to_string()).collect();
     let disperse: Vec<String> = disperse.iter().map(|s| s.to_string()).collect();
-    let s =
-        setup(preset, &set, &disperse, Some(samples), Some(5)).unwrap_or_else(|e| panic!("{e}"));
+    let file = plain(preset);
+    let s = setup(&file, &set, &disperse, Some(samples), Some(5));
+    let _ = std::fs::remove_file(&file);
+    let s = s.unwrap_or_else(|e| panic!("{e}"));
     let cancel = AtomicBool::new(false);
     let control = Control {
         cancel: &cancel,

@@ -63,6 +63,11 @@ impl Binomial {
         }
     }
 
+    /// The lowest and highest k whose probability is kept; every other k has none.
+    pub fn support(&self) -> (u64, u64) {
+        (self.first, self.first + self.below.len() as u64 - 1)
+    }
+
     /// P(B ≤ k).
     pub fn cdf(&self, k: i64) -> f64 {
         if k < self.first as i64 {
@@ -98,13 +103,14 @@ pub fn quantile_ranks(n: u64, p: f64) -> Option<(u64, u64)> {
     if b.cdf(0) > TAIL || b.sf(n as i64) > TAIL {
         return None;
     }
-    // P(B ≤ l − 1) grows with l: walk up from the lowest stored rank.
-    let mut l = 1u64;
+    // P(B ≤ l − 1) grows with l: walk up from the lowest rank with any probability below it
+    // (P(B ≤ first − 1) = 0), and down from the highest with any above it.
+    let (first, last) = b.support();
+    let mut l = first.max(1);
     while l < n && b.cdf(l as i64) <= TAIL {
         l += 1;
     }
-    // P(B ≥ u) falls with u: walk down from n.
-    let mut u = n;
+    let mut u = (last + 1).min(n);
     while u > 1 && b.sf(u as i64 - 1) <= TAIL {
         u -= 1;
     }
@@ -121,7 +127,8 @@ pub fn wilks_rank(n: u64, p: f64) -> Option<u64> {
     if b.sf(1) < CONFIDENCE {
         return None;
     }
-    let mut k = 1u64;
+    // P(B ≥ k) = 1 up to the lowest k with any probability.
+    let mut k = b.support().0.max(1);
     while k < n && b.sf(k as i64 + 1) >= CONFIDENCE {
         k += 1;
     }
