@@ -139,3 +139,22 @@ fn small_groups_say_how_many_samples_they_need() {
     assert_eq!((one.n, one.mean, one.std), (1, Some(2.0), None));
     assert_eq!(one.quantiles.get("0.001"), Some(&Some(2.0)));
 }
+
+#[test]
+fn the_needed_counts_are_the_least_that_work() {
+    // Checked against the ranks themselves, not only the closed form.
+    for p in [0.001, 0.01, 0.05, 0.5, 0.95, 0.99, 0.999] {
+        let m = quantile_needs(p);
+        assert!(
+            quantile_ranks(m, p).is_some() && quantile_ranks(m - 1, p).is_none(),
+            "{p}"
+        );
+    }
+    for p in [0.95, 0.99, 0.999] {
+        let m = wilks_needs(p);
+        assert!(
+            wilks_rank(m, p).is_some() && wilks_rank(m - 1, p).is_none(),
+            "{p}"
+        );
+    }
+}

@@ -135,21 +135,26 @@ pub fn wilks_rank(n: u64, p: f64) -> Option<u64> {
     Some(k)
 }
 
-/// The least n for which `exists(n)`, searched upward (these counts are in the thousands).
-fn least(exists: impl Fn(u64) -> bool) -> u64 {
-    let mut n = 1;
-    while !exists(n) {
+/// The least n ≥ 1 with qⁿ ≤ level, for 0 < q < 1: from the closed form ln(level)/ln(q),
+/// then checked on qⁿ itself so that rounding cannot move it by one.
+fn least_power_below(q: f64, level: f64) -> u64 {
+    let mut n = ((level.ln() / q.ln()).ceil() as u64).max(1);
+    while n > 1 && q.powi(n as i32 - 1) <= level {
+        n -= 1;
+    }
+    while q.powi(n as i32) > level {
         n += 1;
     }
     n
 }
 
-/// Samples needed before the p-quantile has a confidence interval.
+/// Samples needed before the p-quantile has a confidence interval: both P(B ≤ 0) = (1 − p)ⁿ
+/// and P(B ≥ n) = pⁿ must be ≤ 0.025.
 pub fn quantile_needs(p: f64) -> u64 {
-    least(|n| quantile_ranks(n, p).is_some())
+    least_power_below(p.max(1.0 - p), TAIL)
 }
 
-/// Samples needed before coverage p has a Wilks bound.
+/// Samples needed before coverage p has a Wilks bound: P(Bin(n, 1 − p) ≥ 1) = 1 − pⁿ ≥ 0.95.
 pub fn wilks_needs(p: f64) -> u64 {
-    least(|n| wilks_rank(n, p).is_some())
+    least_power_below(p, 1.0 - CONFIDENCE)
 }
