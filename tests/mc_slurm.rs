@@ -159,10 +159,24 @@ impl Cluster {
 }
 
 impl Drop for Cluster {
+    /// Stops each daemon by its pid file and waits (boundedly) until it has gone, so that
+    /// the scratch folder can then be removed.
     fn drop(&mut self) {
         for pid_file in ["slurmd.pid", "slurmctld.pid", "munged.pid"] {
-            if let Ok(pid) = std::fs::read_to_string(self.dir.join(pid_file)) {
-                let _ = Command::new("kill").arg(pid.trim()).status();
+            let Ok(pid) = std::fs::read_to_string(self.dir.join(pid_file)) else {
+                continue;
+            };
+            let pid = pid.trim().to_string();
+            let _ = Command::new("kill").arg(&pid).status();
+            let start = Instant::now();
+            while start.elapsed() < Duration::from_secs(10)
+                && Command::new("kill")
+                    .args(["-0", &pid])
+                    .stderr(std::process::Stdio::null())
+                    .status()
+                    .is_ok_and(|s| s.success())
+            {
+                std::thread::sleep(Duration::from_millis(100));
             }
         }
     }
