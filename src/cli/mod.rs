@@ -5,6 +5,11 @@ mod atmosphere;
 mod completions;
 pub mod interrupt;
 mod map;
+mod mc;
+mod mc_exec;
+mod mc_merge;
+mod mc_plot;
+mod mc_table;
 mod output;
 mod plot;
 mod presets;
@@ -53,6 +58,8 @@ pub enum Headless {
     Sweep(sweep::SweepArgs),
     /// Map the fall mode over a grid of two inputs.
     Map(map::MapArgs),
+    /// Disperse inputs around a preset (Monte Carlo) and summarise the impact footprint.
+    Mc(Box<mc::McArgs>),
     /// List the embedded presets.
     Presets,
     /// Print the air density at some altitudes.
@@ -155,6 +162,7 @@ pub fn dispatch(command: Headless) -> Result<(), CliError> {
         Headless::Run(a) => run::run(a),
         Headless::Sweep(a) => sweep::run(a),
         Headless::Map(a) => map::run(a),
+        Headless::Mc(a) => mc::run(*a),
         Headless::Presets => presets::list(),
         Headless::Atmosphere(a) => atmosphere::print(a),
         Headless::Completions(a) => completions::completions(a),

@@ -16,6 +16,8 @@ pub struct Body {
     pub pitch_damping: f64,
     pub aero: Aero,
     pub atmosphere: Atmosphere,
+    /// `atmosphere.density_scale`, a factor on ρ.
+    pub density_scale: f64,
     pub x0: f64,
     pub z0: f64,
 }
@@ -48,6 +50,7 @@ impl Body {
                     density: inputs.atmosphere.density_kg_m3,
                 },
             },
+            density_scale: inputs.atmosphere.density_scale,
             x0: inputs.initial.x_m,
             z0: inputs.initial.altitude_m,
         }
@@ -64,7 +67,7 @@ impl Body {
     /// Air density at world altitude `z`.
     #[inline]
     pub fn density(&self, z: f64) -> f64 {
-        self.atmosphere.density(z)
+        self.density_scale * self.atmosphere.density(z)
     }
 
     pub fn initial_density(&self) -> f64 {

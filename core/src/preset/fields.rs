@@ -189,6 +189,7 @@ fields! {
     "aero.table" => aero.table: Text, Run, "", "coefficient table";
     "atmosphere.model" => atmosphere.model: Choice(&["ussa76", "constant"]), Run, "", "atmosphere";
     "atmosphere.density_kg_m3" => atmosphere.density_kg_m3: Number(Rule::Positive { max: 1e4 }, Step::Add(0.05)), Run, "kg/m³", "constant density";
+    "atmosphere.density_scale" => atmosphere.density_scale: Number(Rule::Positive { max: 100.0 }, Step::Times(1.1)), Run, "", "density factor";
     "wind.speed_m_s" => wind.speed_m_s: Number(Rule::Between { min: -1e4, max: 1e4 }, Step::Add(1.0)), Wind, "m/s", "wind W";
     "wind.profile" => wind.profile: Rows, Wind, "[[m, m/s], …]", "wind profile W(Z)";
     "name" => name: Text, Run, "", "name";

@@ -4,6 +4,7 @@ mod error;
 pub mod fields;
 mod read;
 mod rules;
+pub mod sections;
 
 pub use error::InputError;
 pub use fields::{FIELDS, Field, validate};
@@ -41,8 +42,11 @@ pub fn parse(text: &str, source_name: &str) -> Result<Inputs, InputError> {
     parse_in(text, source_name, Path::new("."))
 }
 
-/// [`parse`], with a coefficient table read relative to `dir` (the preset file's folder).
+/// [`parse`], with a coefficient table read relative to `dir` (the preset file's folder). Its
+/// `[dispersion]` tables, which only dispersion runs read, are left aside.
 pub fn parse_in(text: &str, source_name: &str, dir: &Path) -> Result<Inputs, InputError> {
+    let (text, _) = sections::split_dispersion(text);
+    let text = text.as_str();
     let mut inputs: Inputs = toml::from_str(text).map_err(|e| {
         let line = e.span().map_or(1, |s| line_of(text, s.start));
         let source = text
@@ -97,13 +101,22 @@ fn line_of(text: &str, offset: usize) -> usize {
 
 /// An embedded preset by name, or a preset file by path.
 pub fn load(name_or_path: &str) -> Result<Inputs, InputError> {
+    let text = load_text(name_or_path)?;
+    if EMBEDDED.iter().any(|(name, _)| *name == name_or_path) {
+        return parse(&text, name_or_path);
+    }
+    let dir = Path::new(name_or_path).parent().unwrap_or(Path::new("."));
+    parse_in(&text, name_or_path, dir)
+}
+
+/// The text of an embedded preset by name, or of a preset file by path.
+pub fn load_text(name_or_path: &str) -> Result<String, InputError> {
     if let Some((_, text)) = EMBEDDED.iter().find(|(name, _)| *name == name_or_path) {
-        return parse(text, name_or_path);
+        return Ok(text.to_string());
     }
     let path = Path::new(name_or_path);
     if path.exists() || name_or_path.ends_with(".toml") || name_or_path.contains('/') {
-        let dir = path.parent().unwrap_or(Path::new("."));
-        return parse_in(&read_preset(path, name_or_path)?, name_or_path, dir);
+        return read_preset(path, name_or_path);
     }
     Err(InputError::UnknownPreset {
         name: name_or_path.to_string(),

@@ -94,9 +94,54 @@ pub fn write_atomically(
     }
 }
 
+/// [`write_atomically`] for a writer that streams more than fits in memory: `write` fills the
+/// file at the path it is given (the temporary file, or the device itself), then the
+/// temporary file takes the old permissions, is synced and renamed. On an error of `write` or
+/// of the rename, the temporary file is removed and the old file is untouched.
+pub fn write_with<E: From<WriteError>>(
+    path: &Path,
+    force: bool,
+    write: impl FnOnce(&Path) -> Result<(), E>,
+) -> Result<(), E> {
+    let io = |e: std::io::Error| WriteError::Io {
+        path: path.display().to_string(),
+        reason: plain(&e),
+    };
+    match prepare(path, force)? {
+        Target::Direct(device) => write(&device),
+        Target::Replace {
+            path: target,
+            folder,
+            permissions,
+        } => {
+            let tmp = temporary(&folder, permissions.as_ref()).map_err(io)?;
+            let pending = Pending::register(tmp.path()).map_err(io)?;
+            let written = write(tmp.path());
+            let finished = match written {
+                Ok(()) => finish(tmp, permissions, &target).map_err(|e| E::from(io(e))),
+                Err(e) => Err(e),
+            };
+            drop(pending);
+            finished?;
+            let _ = File::open(&folder).and_then(|d| d.sync_all());
+            Ok(())
+        }
+    }
+}
+
 fn fill(
     mut tmp: tempfile::NamedTempFile,
     contents: &[u8],
+    permissions: Option<Permissions>,
+    target: &Path,
+) -> std::io::Result<()> {
+    tmp.write_all(contents)?;
+    finish(tmp, permissions, target)
+}
+
+/// Gives the filled temporary file the old mode, syncs it and renames it over `target`.
+fn finish(
+    tmp: tempfile::NamedTempFile,
     permissions: Option<Permissions>,
     target: &Path,
 ) -> std::io::Result<()> {
@@ -104,7 +149,6 @@ fn fill(
         // Exactly the old mode, which the umask may have narrowed at creation.
         tmp.as_file().set_permissions(p)?;
     }
-    tmp.write_all(contents)?;
     tmp.as_file().sync_all()?;
     tmp.persist(target).map_err(|e| e.error)?;
     Ok(())
