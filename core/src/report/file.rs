@@ -1,7 +1,9 @@
 //! Files written whole or not at all. A regular file (or a new one) is written to a temporary
 //! file beside it, made with an unpredictable name and exclusive creation, given the old
-//! file's permissions, synced and renamed over it; on any failure the temporary file is
-//! removed and the old file is untouched. A symlink is followed to the file it names. A
+//! file's permissions (and, when root writes, its owner), synced and renamed over it; on any
+//! failure the temporary file is removed and the old file is untouched. A file with other
+//! hard links is rewritten in place from the complete temporary copy instead, so the links
+//! stay one file. A symlink is followed to the file it names. A
 //! character device or a FIFO (`/dev/null`, `/dev/stdout`, a pipe) is written directly, never
 //! replaced.
 
@@ -46,7 +48,18 @@ enum Target {
         path: PathBuf,
         folder: PathBuf,
         permissions: Option<Permissions>,
+        old: Option<Old>,
     },
+}
+
+/// What of an existing file its replacement keeps besides the mode.
+#[derive(Clone, Copy)]
+struct Old {
+    uid: u32,
+    gid: u32,
+    /// Other hard links name the same file: it is rewritten in place, after a complete
+    /// temporary copy, so that every link sees the new contents.
+    linked: bool,
 }
 
 /// Checks everything [`write_atomically`] would, short of writing: the folder exists and takes
@@ -80,11 +93,12 @@ pub fn write_atomically(
             path: target,
             folder,
             permissions,
+            old,
         } => {
             let tmp = temporary(&folder, permissions.as_ref()).map_err(io)?;
             let pending = Pending::register(tmp.path()).map_err(io)?;
             // `fill` consumes the temporary file: renamed, or removed on its error.
-            let filled = fill(tmp, contents.as_ref(), permissions, &target);
+            let filled = fill(tmp, contents.as_ref(), permissions, old, &target);
             drop(pending);
             filled.map_err(io)?;
             // The rename is durable once the folder is synced; a failure here loses nothing.
@@ -113,12 +127,13 @@ pub fn write_with<E: From<WriteError>>(
             path: target,
             folder,
             permissions,
+            old,
         } => {
             let tmp = temporary(&folder, permissions.as_ref()).map_err(io)?;
             let pending = Pending::register(tmp.path()).map_err(io)?;
             let written = write(tmp.path());
             let finished = match written {
-                Ok(()) => finish(tmp, permissions, &target).map_err(|e| E::from(io(e))),
+                Ok(()) => finish(tmp, permissions, old, &target).map_err(|e| E::from(io(e))),
                 Err(e) => Err(e),
             };
             drop(pending);
@@ -133,25 +148,65 @@ fn fill(
     mut tmp: tempfile::NamedTempFile,
     contents: &[u8],
     permissions: Option<Permissions>,
+    old: Option<Old>,
     target: &Path,
 ) -> std::io::Result<()> {
     tmp.write_all(contents)?;
-    finish(tmp, permissions, target)
+    finish(tmp, permissions, old, target)
 }
 
-/// Gives the filled temporary file the old mode, syncs it and renames it over `target`.
+/// Gives the filled temporary file the old mode and owner, syncs it and renames it over
+/// `target`; a file with other hard links is rewritten in place instead.
 fn finish(
     tmp: tempfile::NamedTempFile,
     permissions: Option<Permissions>,
+    old: Option<Old>,
     target: &Path,
 ) -> std::io::Result<()> {
+    if let Some(old) = old {
+        if old.linked {
+            return rewrite_in_place(tmp, target);
+        }
+        // Only root may give a file away; anyone else's replacement is theirs, as a new file
+        // they wrote would be.
+        let _ = std::os::unix::fs::fchown(tmp.as_file(), Some(old.uid), Some(old.gid));
+    }
     if let Some(p) = permissions {
-        // Exactly the old mode, which the umask may have narrowed at creation.
+        // Exactly the old mode, which the umask (or a change of owner) may have narrowed.
         tmp.as_file().set_permissions(p)?;
     }
     tmp.as_file().sync_all()?;
     tmp.persist(target).map_err(|e| e.error)?;
     Ok(())
+}
+
+/// Copies the complete temporary file over `target`'s contents, keeping its inode (so its
+/// links, mode and owner). Should the copy fail, the temporary file is kept and named in the
+/// error, so the output is not lost with the old contents.
+fn rewrite_in_place(tmp: tempfile::NamedTempFile, target: &Path) -> std::io::Result<()> {
+    tmp.as_file().sync_all()?;
+    let copied = File::open(tmp.path()).and_then(|mut from| {
+        let mut to = fs::OpenOptions::new()
+            .write(true)
+            .truncate(true)
+            .open(target)?;
+        std::io::copy(&mut from, &mut to)?;
+        to.sync_all()
+    });
+    match copied {
+        Ok(()) => Ok(()),
+        Err(e) => {
+            let (_, kept) = tmp.keep().map_err(|k| k.error)?;
+            Err(std::io::Error::new(
+                e.kind(),
+                format!(
+                    "{} (the complete output is in {})",
+                    plain(&e),
+                    kept.display()
+                ),
+            ))
+        }
+    }
 }
 
 /// Whether two paths name the same existing file (through links, `.` and `..`).
@@ -183,7 +238,7 @@ fn prepare(path: &Path, force: bool) -> Result<Target, WriteError> {
         Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
         _ => PathBuf::from("."),
     };
-    let permissions = match fs::metadata(&target) {
+    let existing = match fs::metadata(&target) {
         Ok(m) if is_device_or_fifo(&m) => return Ok(Target::Direct(target)),
         Ok(m) if m.is_dir() => {
             return Err(WriteError::NotAFile {
@@ -200,7 +255,7 @@ fn prepare(path: &Path, force: bool) -> Result<Target, WriteError> {
         Ok(m) if m.permissions().readonly() && !force => {
             return Err(WriteError::ReadOnly { path: shown() });
         }
-        Ok(m) => Some(m.permissions()),
+        Ok(m) => Some(m),
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
             if !folder.is_dir() {
                 return Err(WriteError::NoFolder {
@@ -226,10 +281,16 @@ fn prepare(path: &Path, force: bool) -> Result<Target, WriteError> {
     let pending = Pending::register(probe.path());
     drop(probe);
     drop(pending);
+    use std::os::unix::fs::MetadataExt;
     Ok(Target::Replace {
         path: target,
         folder,
-        permissions,
+        permissions: existing.as_ref().map(fs::Metadata::permissions),
+        old: existing.map(|m| Old {
+            uid: m.uid(),
+            gid: m.gid(),
+            linked: m.nlink() > 1,
+        }),
     })
 }
 
