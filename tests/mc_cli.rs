@@ -426,8 +426,12 @@ fn ctrl_c_stops_cleanly_and_leaves_no_file() {
         .expect("kill");
     let o = child.wait_with_output().expect("exit");
     let err = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(1), "{err}");
-    assert!(err.contains("cancelled"), "{err}");
+    // Every command stops on a signal the same way: 128 + SIGINT, one line, no file left.
+    assert_eq!(o.status.code(), Some(130), "{err}");
+    assert!(
+        err.contains("stopped by SIGINT") && err.lines().count() == 1,
+        "{err}"
+    );
     let left: Vec<_> = std::fs::read_dir(&*dir).expect("dir").collect();
     assert!(left.is_empty(), "left behind: {left:?}");
 }

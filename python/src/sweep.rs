@@ -87,7 +87,7 @@ struct JsonRow<'a> {
 
 /// Sweeps ``param`` (a numeric key) of ``inputs_or_preset`` over ``values`` (a list of numbers
 /// or ``"V1,V2,..."``) or ``range`` (``"START:STOP:STEP"`` or a tuple, STOP included), for
-/// each of ``roots`` (``["plus", "minus"]``) and ``models`` (``["reduced", "direct"]``),
+/// each of ``roots`` (``["plus", "minus"]``) and ``models`` (``["reduced", "direct", "planar"]``),
 /// default the preset's, after the ``set=`` overrides. Every run goes on all cores off the
 /// GIL; Ctrl-C cancels the sweep.
 ///
@@ -122,7 +122,7 @@ pub fn sweep(
         (None, None) => return Err(errors::input("a sweep needs values or range")),
     };
     let roots: Vec<Root> = names("--roots", roots, "plus, minus")?;
-    let models: Vec<ModelKind> = names("--models", models, "reduced, direct")?;
+    let models: Vec<ModelKind> = names("--models", models, &ModelKind::NAMES.join(", "))?;
     let cases = core_sweep::cases(&base, field.key, &values, &models, &roots)
         .map_err(|e| sweep_error("--param", e))?;
     let jobs: Vec<Inputs> = cases.iter().map(|c| c.inputs.clone()).collect();
