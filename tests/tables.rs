@@ -252,3 +252,113 @@ fn a_preset_reads_its_table_beside_it_and_refuses_a_bad_one() {
         "{message}"
     );
 }
+
+#[path = "../examples/tables/slender_cylinder.rs"]
+mod slender_cylinder;
+
+const CYLINDER: &str = "presets/tables/slender-cylinder-ariane5.csv";
+
+fn cylinder_table() -> Table {
+    Table::parse(&std::fs::read_to_string(CYLINDER).unwrap(), CYLINDER).unwrap()
+}
+
+/// The shipped crossflow table is its generator's output, for the presets' body, and is
+/// consistent over the whole circle: C_L and C_M odd, C_D even.
+#[test]
+fn the_slender_cylinder_table_is_its_formulas_for_the_preset_body() {
+    use slender_cylinder::*;
+    let r = tumble_core::preset::load("ariane5-frm").unwrap().rocket;
+    assert_eq!(
+        (r.radius_m, r.height_m, r.cp_cm_offset_m),
+        (RADIUS_M, LENGTH_M, CP_CM_OFFSET_M)
+    );
+    assert_eq!(
+        (r.lift_slope_per_rad, r.friction_drag),
+        (NORMAL_SLOPE_PER_RAD, AXIAL_DRAG)
+    );
+    let mut expected = "alpha_deg,cn,ca,cm\n".to_string();
+    for deg in -180..=180 {
+        let (cn, ca, cm) = coefficients(deg);
+        expected.push_str(&format!("{deg},{cn:e},{ca:e},{cm:e}\n"));
+    }
+    assert_eq!(std::fs::read_to_string(CYLINDER).unwrap(), expected);
+    let table = cylinder_table();
+    for k in 0..=3600 {
+        let a = (k as f64 * 0.1 - 180.0).to_radians();
+        let (p, m) = (table.at(a), table.at(-a));
+        assert!((p.lift + m.lift).abs() < 1e-12, "C_L not odd at {a}");
+        assert!((p.moment + m.moment).abs() < 1e-12, "C_M not odd at {a}");
+        assert!((p.drag - m.drag).abs() < 1e-12, "C_D not even at {a}");
+        assert!(p.drag > 0.0, "C_D ≤ 0 at {a}");
+    }
+}
+
+/// Broadside, the crossflow drag η C_dc 2Rl/S: ten times the built-in Rayleigh wake drag.
+#[test]
+fn the_slender_cylinder_broadside_drag_is_the_crossflow_drag() {
+    let expected = slender_cylinder::ETA
+        * slender_cylinder::CROSSFLOW_DRAG
+        * 2.0
+        * slender_cylinder::RADIUS_M
+        * slender_cylinder::LENGTH_M
+        / (std::f64::consts::PI * slender_cylinder::RADIUS_M.powi(2));
+    let table = cylinder_table();
+    for deg in [90.0f64, -90.0] {
+        let drag = table.at(deg.to_radians()).drag;
+        eprintln!(
+            "C_D({deg}°): table {drag:.4}, η C_dc 2Rl/S {expected:.4}, built in {:.4}",
+            ariane().at(deg.to_radians()).drag
+        );
+        assert!(
+            (drag - expected).abs() <= 0.01 * expected,
+            "{drag} vs {expected}"
+        );
+    }
+    assert!(expected > 5.0 * ariane().at(std::f64::consts::FRAC_PI_2).drag);
+}
+
+/// The crossflow body is statically stable where the preset is: dC_M/dα at 0 has the
+/// preset's sign (its value, since the potential term is the preset's).
+#[test]
+fn the_slender_cylinder_is_statically_stable_where_the_preset_is() {
+    let preset = tumble_core::preset::load("ariane5-frm").unwrap();
+    let built_in = preset.rocket.moment_slope();
+    let (_, table) = cylinder_table().slopes_at_zero();
+    eprintln!("dC_M/dα at 0: table {table:e}, preset {built_in:e} per rad");
+    assert!(built_in < 0.0);
+    assert_eq!(table.signum(), built_in.signum());
+    assert!((table - built_in).abs() <= 1e-3 * built_in.abs());
+}
+
+/// A planar fall of `ariane5-frm` to the ground with the crossflow table: more broadside
+/// drag, so a slower impact than with the built-in coefficients.
+#[test]
+fn the_slender_cylinder_lands_slower_than_the_built_in_coefficients() {
+    use std::sync::atomic::AtomicBool;
+    let mut base = tumble_core::preset::load("ariane5-frm").unwrap();
+    let planar = ["run.model=planar", "run.stop_at_ground=true"].map(String::from);
+    tumble_core::preset::apply_overrides(&mut base, &planar).unwrap();
+    let mut tabled = base.clone();
+    let table = [
+        "aero.model=table".to_string(),
+        format!("aero.table={CYLINDER}"),
+    ];
+    tumble_core::preset::apply_overrides(&mut tabled, &table).unwrap();
+    let cancel = AtomicBool::new(false);
+    let built_in = tumble_core::run(&base, &cancel).unwrap().summary.impact;
+    let cylinder = tumble_core::run(&tabled, &cancel).unwrap().summary.impact;
+    let (b, c) = (
+        built_in.expect("built in lands"),
+        cylinder.expect("table lands"),
+    );
+    eprintln!(
+        "impact: built in t = {:.2} s, {:.1} m/s at {:.1}°; cylinder t = {:.2} s, {:.1} m/s at {:.1}°",
+        b.time_s, b.speed_m_s, b.flight_path_deg, c.time_s, c.speed_m_s, c.flight_path_deg
+    );
+    assert!(
+        c.speed_m_s < b.speed_m_s,
+        "{} vs {}",
+        c.speed_m_s,
+        b.speed_m_s
+    );
+}
