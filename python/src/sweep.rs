@@ -12,6 +12,7 @@ use serde::Serialize;
 use tumble_core::RunError;
 use tumble_core::model::{Inputs, ModelKind, Root};
 use tumble_core::preset::Field;
+use tumble_core::report::map::{JsonGrid, predicted};
 use tumble_core::report::name;
 use tumble_core::sim::mode::FallMode;
 use tumble_core::sim::summary::Summary;
@@ -297,25 +298,8 @@ fn axis(
 ) -> PyResult<(&'static Field, Vec<f64>)> {
     let field = core_sweep::numeric_field(key).map_err(|e| sweep_error(flag, e))?;
     let text = convert::values_text(given)?;
-    let mut values = core_sweep::parse_values(&text).map_err(|e| sweep_error(values_flag, e))?;
-    values.sort_by(f64::total_cmp);
-    values.dedup();
+    let values = core_map::axis_values(&text).map_err(|e| sweep_error(values_flag, e))?;
     Ok((field, values))
-}
-
-#[derive(Serialize)]
-struct JsonCell<'a> {
-    x: f64,
-    y: f64,
-    mode: Option<&'a FallMode>,
-    predicted: &'static str,
-    agrees: Option<bool>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    error: Option<String>,
-}
-
-fn predicted(cell: &core_map::Cell) -> &'static str {
-    if cell.predicted_tumbling { "FRM" } else { "OM" }
 }
 
 /// Maps the fall mode over ``x`` × ``y`` (two numeric keys) of ``inputs_or_preset``, with
@@ -370,19 +354,7 @@ impl Map {
     #[getter]
     fn cells<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         let cells = self.cells.get_or_try_init(py, || {
-            let cells: Vec<JsonCell> = self
-                .grid
-                .cells
-                .iter()
-                .map(|c| JsonCell {
-                    x: c.x,
-                    y: c.y,
-                    mode: c.mode.as_ref().ok(),
-                    predicted: predicted(c),
-                    agrees: c.agrees(),
-                    error: c.mode.as_ref().err().map(ToString::to_string),
-                })
-                .collect();
+            let cells = JsonGrid::new(&self.grid).cells;
             Ok::<_, PyErr>(convert::to_python(py, &cells)?.unbind())
         })?;
         Ok(cells.bind(py).clone())

@@ -11,7 +11,8 @@ use tumble_core::model::{Inputs, ModelKind};
 use tumble_core::preset::fields::format_number;
 use tumble_core::preset::{self, Field};
 use tumble_core::report::json;
-use tumble_core::sim::mode::{FallMode, ModeKind};
+use tumble_core::report::map::{JsonGrid, predicted};
+use tumble_core::sim::mode::ModeKind;
 use tumble_core::sweep::map::{self, Cell, Grid};
 use tumble_core::sweep::{self, Control};
 
@@ -54,9 +55,7 @@ fn axis(
     text: &str,
 ) -> Result<(&'static Field, Vec<f64>), CliError> {
     let field = sweep::numeric_field(key).map_err(|e| sweep_error(flag, e))?;
-    let mut values = sweep::parse_values(text).map_err(|e| sweep_error(values_flag, e))?;
-    values.sort_by(f64::total_cmp);
-    values.dedup();
+    let values = map::axis_values(text).map_err(|e| sweep_error(values_flag, e))?;
     Ok((field, values))
 }
 
@@ -279,61 +278,6 @@ fn character_map(base: &Inputs, (xf, yf): (&Field, &Field), g: &Grid) -> String 
         compared - agree
     );
     out
-}
-
-#[derive(Serialize)]
-struct Axis<'a> {
-    param: &'a str,
-    values: &'a [f64],
-}
-
-#[derive(Serialize)]
-struct JsonCell<'a> {
-    x: f64,
-    y: f64,
-    mode: Option<&'a FallMode>,
-    predicted: &'static str,
-    agrees: Option<bool>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    error: Option<String>,
-}
-
-#[derive(Serialize)]
-struct JsonGrid<'a> {
-    x: Axis<'a>,
-    y: Axis<'a>,
-    cells: Vec<JsonCell<'a>>,
-}
-
-fn predicted(cell: &Cell) -> &'static str {
-    if cell.predicted_tumbling { "FRM" } else { "OM" }
-}
-
-impl<'a> JsonGrid<'a> {
-    fn new(g: &'a Grid) -> Self {
-        Self {
-            x: Axis {
-                param: &g.x_key,
-                values: &g.xs,
-            },
-            y: Axis {
-                param: &g.y_key,
-                values: &g.ys,
-            },
-            cells: g
-                .cells
-                .iter()
-                .map(|c| JsonCell {
-                    x: c.x,
-                    y: c.y,
-                    mode: c.mode.as_ref().ok(),
-                    predicted: predicted(c),
-                    agrees: c.agrees(),
-                    error: c.mode.as_ref().err().map(ToString::to_string),
-                })
-                .collect(),
-        }
-    }
 }
 
 fn csv(g: &Grid) -> String {

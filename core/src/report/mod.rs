@@ -6,6 +6,7 @@ pub mod cells;
 mod csv;
 mod extreme;
 pub mod file;
+pub mod map;
 mod quote;
 mod table;
 

@@ -7,6 +7,14 @@ use crate::model::Inputs;
 use crate::model::body::Body;
 use crate::sim::mode::{FallMode, ModeKind};
 
+/// A map axis's values from a list or a range, sorted, with duplicates dropped.
+pub fn axis_values(text: &str) -> Result<Vec<f64>, SweepError> {
+    let mut values = sweep::parse_values(text)?;
+    values.sort_by(f64::total_cmp);
+    values.dedup();
+    Ok(values)
+}
+
 /// Whether the pendulum picture says the body tumbles: α̈ = q C_M(α) is a pendulum in 2α with
 /// potential U(α) = ¼ q C_Mα cos 2α, and the body goes over the top when its energy
 /// ½α̇₀² + U(α₀) exceeds the barrier, max U = ¼ q₀ |C_Mα|. The usual statement writes the barrier as
