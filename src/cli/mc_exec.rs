@@ -6,7 +6,6 @@ use super::CliError;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::io::IsTerminal;
 use std::path::Path;
-use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
 use std::sync::mpsc;
 use std::time::Instant;
@@ -65,18 +64,6 @@ fn progress(total: u64) -> ProgressBar {
         bar.set_style(style);
     }
     bar
-}
-
-/// A flag that the first Ctrl-C sets (a second one ends the process at once).
-fn interrupt_flag() -> Arc<AtomicBool> {
-    let flag = Arc::new(AtomicBool::new(false));
-    let sigint = signal_hook::consts::SIGINT;
-    let sigterm = signal_hook::consts::SIGTERM;
-    for signal in [sigint, sigterm] {
-        let _ = signal_hook::flag::register_conditional_shutdown(signal, 130, Arc::clone(&flag));
-        let _ = signal_hook::flag::register(signal, Arc::clone(&flag));
-    }
-    flag
 }
 
 /// The error of a temporary-file writer: the command's own, or the rename's.
@@ -151,7 +138,8 @@ pub fn execute(run: &Execution, out: Option<&Path>, force: bool) -> Result<Done,
     let meta = run.meta(&header);
     let range = run.shard.block(run.samples);
     let bar = progress(range.end - range.start);
-    let cancel = interrupt_flag();
+    // A signal ends the process through `cli::interrupt`, which removes the unfinished file.
+    let cancel = AtomicBool::new(false);
     let control = Control {
         cancel: &cancel,
         on_done: &|_| bar.inc(1),
