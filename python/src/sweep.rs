@@ -197,7 +197,7 @@ impl Sweep {
                     param: self.field.key,
                     value: case.value,
                     model: case.model,
-                    root: case.model.has_root().then_some(case.root),
+                    root: case.reported_root(),
                     summary: result.as_ref().ok(),
                     error: result.as_ref().err().map(ToString::to_string),
                 })
@@ -233,13 +233,7 @@ impl Sweep {
         )?;
         columns.set_item("model", text(&|c| name(&c.model)))?;
         // Empty for a model without a root, as in the binary's CSV.
-        let root = |c: &Case| {
-            if c.model.has_root() {
-                name(&c.root)
-            } else {
-                String::new()
-            }
-        };
+        let root = |c: &Case| c.reported_root().map(|r| name(&r)).unwrap_or_default();
         columns.set_item("root", text(&root))?;
         let modes: Vec<Option<&str>> = self
             .results

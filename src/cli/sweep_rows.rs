@@ -178,7 +178,7 @@ impl<'a> Rows<'a> {
                 param: self.field.key,
                 value: case.value,
                 model: case.model,
-                root: case.model.has_root().then_some(case.root),
+                root: case.reported_root(),
                 summary: result.as_ref().ok().map(|(s, _)| s),
                 error: result.as_ref().err().map(ToString::to_string),
             })
@@ -194,11 +194,7 @@ impl<'a> Rows<'a> {
                 self.field.key,
                 format_number(case.value),
                 name(&case.model),
-                if case.model.has_root() {
-                    name(&case.root)
-                } else {
-                    String::new()
-                }
+                case.reported_root().map(|r| name(&r)).unwrap_or_default()
             );
             let _ = match result {
                 Ok((s, _)) => {

@@ -63,6 +63,13 @@ pub struct Case {
     pub inputs: Inputs,
 }
 
+impl Case {
+    /// The root as rows report it: `None` for a model without one, as in the summary.
+    pub fn reported_root(&self) -> Option<Root> {
+        self.model.has_root().then_some(self.root)
+    }
+}
+
 /// The key's table entry if it holds a number.
 pub fn numeric_field(key: &str) -> Result<&'static Field, SweepError> {
     let field = fields::find(key)?;
