@@ -266,9 +266,17 @@ fn sigterm_during_a_large_write_leaves_no_temporary_file() {
                 "{:?}",
                 temporaries(dir.path())
             );
-            assert_eq!(
-                fs::read_to_string(dir.path().join("keep.csv")).unwrap(),
-                "old"
+            // The signal may land just after the rename: then the file is the whole new
+            // output. Either way it is never a part of one.
+            let kept = fs::read_to_string(dir.path().join("keep.csv")).unwrap();
+            let whole = kept.starts_with("t_s,") && kept.ends_with('\n') && {
+                let last = kept.lines().last().unwrap_or_default();
+                last.starts_with("10000,")
+            };
+            assert!(
+                kept == "old" || whole,
+                "a partial file: {} bytes",
+                kept.len()
             );
             return;
         }
