@@ -31,6 +31,7 @@ const LAYERS: [(f64, f64); 7] = [
     (71_000.0, -0.0020),
 ];
 
+use super::ussa76_lower::Table;
 /// Density from 86 km to 1000 km: the 1976 standard's published values at its knots, and its
 /// own equations' shape between them, sampled every 0.5 km below 150 km so that linear
 /// interpolation in ln ρ stays within 0.1 % (see `tools/ussa76_upper.py`, which regenerates it).
@@ -73,17 +74,42 @@ fn pressure_in_layer(base: &LayerBase, h: f64) -> f64 {
     }
 }
 
-/// Temperature (K) and pressure (Pa) of the seven-layer model at geometric altitude `z` (m),
-/// for 0 ≤ z ≤ 86 km.
-fn layered(z: f64) -> (f64, f64) {
-    let h = R0 * z / (R0 + z);
+fn geopotential(z: f64) -> f64 {
+    R0 * z / (R0 + z)
+}
+
+/// The layer that holds geopotential altitude `h`.
+fn layer_of(h: f64) -> &'static LayerBase {
     let b = bases();
-    let i = b.iter().rposition(|l| h >= l.h).unwrap_or(0);
-    let base = &b[i];
+    &b[b.iter().rposition(|l| h >= l.h).unwrap_or(0)]
+}
+
+/// Temperature (K) and pressure (Pa) at geopotential altitude `h` from the formula of `base`.
+fn in_layer(base: &LayerBase, h: f64) -> (f64, f64) {
     (
         base.t + base.lapse * (h - base.h),
         pressure_in_layer(base, h),
     )
+}
+
+/// Temperature (K) and pressure (Pa) of the seven-layer model at geometric altitude `z` (m),
+/// for 0 ≤ z ≤ 86 km.
+fn layered(z: f64) -> (f64, f64) {
+    let h = geopotential(z);
+    in_layer(layer_of(h), h)
+}
+
+fn lower_table() -> &'static Table {
+    static TABLE: std::sync::OnceLock<Table> = std::sync::OnceLock::new();
+    TABLE.get_or_init(|| {
+        Table::new(geopotential(LAYERS_TOP_M), |h, h_mid| {
+            let base = layer_of(h_mid);
+            let (t, p) = in_layer(base, h);
+            let rho = p * M0 / (R_STAR * t);
+            // d ln p/dh = −g₀M₀/(R*T) and d ln T/dh = L/T.
+            (rho, -rho * (G0 * M0 / R_STAR + base.lapse) / t)
+        })
+    })
 }
 
 fn upper_density(z_km: f64) -> f64 {
@@ -105,8 +131,7 @@ pub fn ussa76_density(z: f64) -> f64 {
         // Runs past ground contact spend most of their time here: skip the power law.
         SEA_LEVEL_DENSITY
     } else if z <= LAYERS_TOP_M {
-        let (t, p) = layered(z);
-        p * M0 / (R_STAR * t)
+        lower_table().density(geopotential(z))
     } else {
         upper_density(z / 1000.0)
     }
@@ -140,5 +165,25 @@ impl Atmosphere {
             Atmosphere::Ussa76 => ussa76_density(z),
             Atmosphere::Constant { density } => density,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The table against the layers' formula every 1.7 m (so off the knots) from 0 to 86 km,
+    /// through every layer base. A cubic Hermite interpolant errs by at most
+    /// (spacing)⁴/384 · max|ρ|, and ρ ≈ ρ/H⁴ with a scale height H ≥ 5.4 km: 1.9e-11.
+    #[test]
+    fn lower_table_is_the_layer_formula_to_2e_11() {
+        let mut worst: f64 = 0.0;
+        for k in 0..=(LAYERS_TOP_M / 1.7) as usize {
+            let z = k as f64 * 1.7;
+            let (t, p) = layered(z);
+            let exact = p * M0 / (R_STAR * t);
+            worst = worst.max((ussa76_density(z) - exact).abs() / exact);
+        }
+        assert!(worst < 2e-11, "worst relative error {worst:e}");
     }
 }

@@ -1,4 +1,8 @@
 //! The physics of docs/model.md, "Inputs" to "Equations of motion": inputs, coefficients, atmosphere and the formulations.
+//!
+//! The equations of motion take their sines and cosines from `libm::sincos` (a port of musl's):
+//! a dispersion run spends a third of its time there, and it costs about a third fewer
+//! instructions than the platform's `sin_cos`, with the same bits on every platform.
 
 pub mod aero;
 pub mod atmosphere;
@@ -10,6 +14,7 @@ pub mod inputs;
 pub mod planar;
 pub mod reduced;
 pub mod table;
+mod ussa76_lower;
 mod ussa76_upper;
 pub mod valid;
 pub mod wind;
