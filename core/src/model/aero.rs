@@ -46,7 +46,7 @@ impl Aero {
     pub fn at(&self, alpha: f64) -> Coefficients {
         match self.kind {
             AeroKind::FullCircle => {
-                let (s, c) = alpha.sin_cos();
+                let (s, c) = libm::sincos(alpha);
                 self.full_circle(s, c, s.abs())
             }
             AeroKind::SmallAngle => self.small_angle(alpha),
@@ -74,7 +74,7 @@ impl Aero {
     pub fn at_on_branch(&self, alpha: f64, sin_sign: f64) -> Coefficients {
         match self.kind {
             AeroKind::FullCircle => {
-                let (s, c) = alpha.sin_cos();
+                let (s, c) = libm::sincos(alpha);
                 self.full_circle(s, c, sin_sign * s)
             }
             AeroKind::SmallAngle => self.small_angle(alpha),
@@ -112,7 +112,7 @@ impl Aero {
     pub fn moment_shape(&self, alpha: f64) -> f64 {
         match self.kind {
             AeroKind::FullCircle => {
-                let (s, c) = alpha.sin_cos();
+                let (s, c) = libm::sincos(alpha);
                 s * c
             }
             AeroKind::SmallAngle => alpha,
@@ -144,7 +144,7 @@ impl Aero {
 /// sign(sin α) just after the start: that of sin α, or where sin α = 0 the sign it takes as
 /// α moves (+1 at rest, where either branch gives the same drag).
 pub fn initial_sin_sign(alpha: f64, alpha_rate: f64) -> f64 {
-    let (s, c) = alpha.sin_cos();
+    let (s, c) = libm::sincos(alpha);
     match sign(s) {
         0.0 => match sign(c * alpha_rate) {
             0.0 => 1.0,
@@ -157,7 +157,7 @@ pub fn initial_sin_sign(alpha: f64, alpha_rate: f64) -> f64 {
 /// sign(sin α) after a zero of C_M ∝ sin α cos α: it flips where sin α is the factor that
 /// vanished.
 pub fn sin_sign_after_moment_zero(alpha: f64, sin_sign: f64) -> f64 {
-    let (s, c) = alpha.sin_cos();
+    let (s, c) = libm::sincos(alpha);
     if s.abs() < c.abs() {
         -sin_sign
     } else {

@@ -37,13 +37,13 @@ impl FreeFall {
     /// α̇, ẋ, ż: the kinematic rows of the right-hand side.
     #[inline]
     pub fn kinematics(&self, y: &State6, speed: f64) -> (f64, f64, f64) {
-        let (sg, cg) = y[GAMMA].sin_cos();
+        let (sg, cg) = libm::sincos(y[GAMMA]);
         (y[ALPHA_RATE], speed * cg, speed * sg)
     }
 
     /// The state's meaning, given the frame speed V and the pitch acceleration.
     pub fn sample(&self, t: f64, y: &State6, speed: f64, alpha_acc: f64) -> Sample {
-        let (sg, cg) = y[GAMMA].sin_cos();
+        let (sg, cg) = libm::sincos(y[GAMMA]);
         Sample {
             t,
             alpha: y[ALPHA],

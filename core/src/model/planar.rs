@@ -73,7 +73,7 @@ impl Planar {
         gravity: f64,
     ) -> Self {
         let [alpha, alpha_rate, speed, gamma] = initial;
-        let (sg, cg) = gamma.sin_cos();
+        let (sg, cg) = libm::sincos(gamma);
         let z0 = body.z0;
         let u0 = speed * cg + wind.speed(z0);
         let y = State6::from([alpha + gamma, 0.0, u0, speed * sg, body.x0, z0]);
