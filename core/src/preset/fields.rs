@@ -129,6 +129,23 @@ macro_rules! fields {
             }
             Ok(())
         }
+
+        /// Sets number `key` to `v` if it obeys the key's rule, as [`set`] would from the
+        /// shortest text of `v`, without the text: sweeps and dispersions set thousands.
+        pub fn set_number(inputs: &mut Inputs, key: &str, v: f64) -> Result<(), InputError> {
+            let field = find(key)?;
+            check(field, v)?;
+            match key {
+                $( $key => fields!(@set_number inputs.$($path).+, $kind, field, v), )*
+                _ => unreachable!("find() accepted only keys of this table"),
+            }
+            Ok(())
+        }
+    };
+    (@set_number $place:expr, Number, $field:expr, $v:expr) => { $place = $v };
+    (@set_number $place:expr, OptionalNumber, $field:expr, $v:expr) => { $place = Some($v) };
+    (@set_number $place:expr, $other:ident, $field:expr, $v:expr) => {
+        return Err(InputError::NotANumber { key: $field.key.into(), value: format_number($v) })
     };
     (@kind Number($rule:expr, $step:expr)) => { Kind::Number { rule: $rule, step: $step } };
     (@kind OptionalNumber($rule:expr, $step:expr)) => { Kind::OptionalNumber { rule: $rule, step: $step } };

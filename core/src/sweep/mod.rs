@@ -91,7 +91,7 @@ pub fn numeric_field(key: &str) -> Result<&'static Field, SweepError> {
 pub fn with_value(base: &Inputs, key: &str, value: f64) -> Result<Inputs, SweepError> {
     numeric_field(key)?;
     let mut inputs = base.clone();
-    fields::set(&mut inputs, key, &fields::format_number(value))?;
+    fields::set_number(&mut inputs, key, value)?;
     validate(&inputs)?;
     Ok(inputs)
 }
