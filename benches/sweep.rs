@@ -3,6 +3,7 @@
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use std::hint::black_box;
+use tumble_core::sim::Keep;
 use tumble_core::sweep::{self, Control};
 
 const VALUES: usize = 1000;
@@ -21,8 +22,10 @@ fn sweep_1000(c: &mut Criterion) {
     group.sample_size(10);
     group.bench_function("ariane5-om alpha x1000", |b| {
         b.iter(|| {
-            let rows = sweep::run_all(black_box(&jobs), &Control::none(), |run| run.summary)
-                .expect("not cancelled");
+            let rows = sweep::run_all(black_box(&jobs), &Control::none(), Keep::Events, |run| {
+                run.summary
+            })
+            .expect("not cancelled");
             assert!(rows.iter().all(Result::is_ok));
             rows
         })

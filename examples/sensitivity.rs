@@ -13,6 +13,7 @@ use std::fmt::Write;
 use tumble_core::model::Inputs;
 use tumble_core::preset::fields::{self, format_number};
 use tumble_core::report::cells::{HEADERS, cells as summary_cells};
+use tumble_core::sim::Keep;
 use tumble_core::sim::summary::Summary;
 use tumble_core::sweep::{self, Control};
 
@@ -64,7 +65,7 @@ fn sweep_one(base: &Inputs, key: &'static str, values: &[f64]) -> Table {
         .into_iter()
         .map(|c| c.inputs)
         .collect();
-    let rows = sweep::run_all(&jobs, &Control::none(), |run| run.summary)
+    let rows = sweep::run_all(&jobs, &Control::none(), Keep::Events, |run| run.summary)
         .expect("nothing cancels")
         .into_iter()
         .map(|r| r.expect("every run of the study succeeds"))

@@ -5,6 +5,7 @@ mod common;
 
 use common::reference_cases::{CASES, Case, Expect};
 use tumble_core::model::{Inputs, Root};
+use tumble_core::sim::Keep;
 use tumble_core::sim::mode::{FallMode, ModeKind};
 use tumble_core::sim::summary::Summary;
 use tumble_core::sweep::{self, Control};
@@ -16,7 +17,7 @@ fn base() -> Inputs {
 fn sweep(base: &Inputs, key: &str, values: &[f64], roots: &[Root]) -> Vec<Summary> {
     let cases = sweep::cases(base, key, values, &[], roots).expect("valid sweep");
     let jobs: Vec<Inputs> = cases.into_iter().map(|c| c.inputs).collect();
-    sweep::run_all(&jobs, &Control::none(), |run| run.summary)
+    sweep::run_all(&jobs, &Control::none(), Keep::Events, |run| run.summary)
         .expect("not cancelled")
         .into_iter()
         .map(|r| r.expect("the run succeeds"))
@@ -133,7 +134,8 @@ fn results_and_their_order_do_not_depend_on_the_thread_count() {
             cancel: &std::sync::atomic::AtomicBool::new(false),
             on_done: &on_done,
         };
-        let out = pool.install(|| sweep::run_all(&jobs, &control, |run| run.summary).unwrap());
+        let out = pool
+            .install(|| sweep::run_all(&jobs, &control, Keep::Events, |run| run.summary).unwrap());
         assert_eq!(calls.into_inner(), jobs.len(), "one progress call per run");
         out
     };
@@ -156,7 +158,7 @@ fn a_cancelled_sweep_says_so() {
         on_done: &|_| {},
     };
     assert_eq!(
-        sweep::run_all(&jobs, &control, |run| run.summary),
+        sweep::run_all(&jobs, &control, Keep::Events, |run| run.summary),
         Err(sweep::Cancelled)
     );
 }

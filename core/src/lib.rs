@@ -43,3 +43,13 @@ pub fn run_with_step_budget(
     let valid = preset::validate(inputs)?;
     Ok(sim::run_with_step_budget(valid, cancel, budget)?)
 }
+
+/// [`run`] keeping only the points `keep` asks for; the summary still sees every point.
+pub fn run_keeping(
+    inputs: &Inputs,
+    cancel: &AtomicBool,
+    keep: sim::Keep,
+) -> Result<sim::Run, RunError> {
+    let valid = preset::validate(inputs)?;
+    Ok(sim::run_with(valid, cancel, sim::STEP_BUDGET, keep)?)
+}

@@ -60,7 +60,7 @@ where
             cancel,
             on_done: &|_| {},
         };
-        core_sweep::run_all(&jobs, &control, keep)
+        core_sweep::run_all(&jobs, &control, tumble_core::sim::Keep::Events, keep)
     })?;
     outcome.map_err(|_| PyKeyboardInterrupt::new_err(""))
 }

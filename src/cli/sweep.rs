@@ -8,7 +8,11 @@ use std::path::PathBuf;
 use std::sync::atomic::AtomicBool;
 use tumble_core::model::{ModelKind, Root};
 use tumble_core::preset;
+use tumble_core::sim::Keep;
 use tumble_core::sweep::{self, Control, SweepError};
+
+/// Most points of one curve of a sweep's figure: more than the pixels across it.
+const PLOT_POINTS: usize = 2000;
 
 #[derive(Debug, Clone, clap::Args)]
 #[command(
@@ -131,17 +135,14 @@ pub fn run(args: SweepArgs) -> Result<(), CliError> {
         cancel: &AtomicBool::new(false),
         on_done: &|_| bar.inc(1),
     };
-    let keep_samples = args.plot.is_some();
-    let results = sweep::run_all(&jobs, &control, |run| {
-        // Thinned as each run ends: memory holds a figure's worth per run, not its grid.
-        let samples = if keep_samples {
-            plot::thin(run.samples)
-        } else {
-            Vec::new()
-        };
-        (run.summary, samples)
-    })
-    .map_err(|_| CliError::Usage("the sweep was cancelled".into()))?;
+    // A figure's worth of each curve, thinned while the run records: memory does not grow
+    // with the output grid.
+    let points = match args.plot {
+        Some(_) => Keep::AtMost(PLOT_POINTS),
+        None => Keep::Events,
+    };
+    let results = sweep::run_all(&jobs, &control, points, |run| (run.summary, run.samples))
+        .map_err(|_| CliError::Usage("the sweep was cancelled".into()))?;
     bar.finish_and_clear();
 
     let rows = sweep_rows::Rows::new(field, &base, &cases, results);

@@ -4,9 +4,8 @@
 use super::spec::Spec;
 use super::stream;
 use crate::model::Inputs;
+use crate::sim::Keep;
 use crate::sim::mode::ModeKind;
-use crate::sim::{PointKind, Run};
-use std::f64::consts::PI;
 use std::sync::atomic::AtomicBool;
 
 #[derive(Debug, Clone, PartialEq)]
@@ -52,22 +51,6 @@ impl Outcome {
     }
 }
 
-/// Whether α swept 180° or more between consecutive turning points, or between t = 0 and the
-/// first, or the last and the impact. `None` when the run never reached the ground.
-pub fn tumbled_before_impact(run: &Run) -> Option<bool> {
-    let impact = run.kinds.iter().position(|&k| k == PointKind::Impact)?;
-    let mut previous = run.samples.first()?.alpha;
-    for (s, &k) in run.samples[..=impact].iter().zip(&run.kinds).skip(1) {
-        if k == PointKind::TurningPoint || k == PointKind::Impact {
-            if (s.alpha - previous).abs() >= PI {
-                return Some(true);
-            }
-            previous = s.alpha;
-        }
-    }
-    Some(false)
-}
-
 /// Draws sample `index` and runs it with whatever model its inputs name.
 pub fn run_sample(
     spec: &Spec,
@@ -84,7 +67,7 @@ pub fn run_sample(
         Ok(i) => i,
         Err(e) => return Outcome::failed(index, drawn, e),
     };
-    let run = match crate::run(&inputs, cancel) {
+    let run = match crate::run_keeping(&inputs, cancel, Keep::Events) {
         Ok(r) => r,
         Err(e) => return Outcome::failed(index, drawn, e.to_string()),
     };
@@ -100,7 +83,7 @@ pub fn run_sample(
         impact_speed_m_s: impact.map(|i| i.speed_m_s),
         impact_flight_path_deg: impact.map(|i| i.flight_path_deg),
         impact_energy_j: impact.map(|i| 0.5 * inputs.rocket.mass_kg * i.speed_m_s * i.speed_m_s),
-        tumbled_before_impact: tumbled_before_impact(&run),
+        tumbled_before_impact: run.tumbled_before_impact,
         alpha_acc_max_rad_s2: Some(s.alpha_acc_max_rad_s2),
         error: None,
         rhs_evals: s.stats.rhs_evals,

@@ -47,8 +47,7 @@ pub fn apply(spec: &Spec, base: &Inputs, values: &[Option<f64>]) -> Result<Input
     let mut inputs = base.clone();
     for (d, v) in spec.keys.iter().zip(values) {
         if let Some(v) = v {
-            fields::set_number(&mut inputs, &d.key, *v)
-                .map_err(|e| e.to_string())?;
+            fields::set_number(&mut inputs, &d.key, *v).map_err(|e| e.to_string())?;
         }
     }
     Ok(inputs)

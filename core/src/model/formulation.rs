@@ -104,7 +104,9 @@ pub trait Formulation: OdeSystem<6> {
     fn body(&self) -> &Body;
     /// What `events()[index]` means.
     fn event_kind(&self, index: usize) -> Option<EventKind>;
-    /// Called once on the whole time series, in time order, before any analysis (a model
-    /// whose γ comes from atan2 makes it continuous here).
-    fn finish_samples(&self, _samples: &mut [Sample]) {}
+    /// Called on each sample as it is recorded, in time order, with the one before it and
+    /// before any analysis (a model whose γ comes from atan2 makes it continuous here).
+    /// `sample` and this must depend on (t, y) and the samples only, never on state the
+    /// system switches during a run: the recorder samples from a copy made at the start.
+    fn continue_sample(&self, _sample: &mut Sample, _previous: Option<&Sample>) {}
 }

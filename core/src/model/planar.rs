@@ -226,14 +226,10 @@ impl Formulation for Planar {
     }
 
     /// γ continuous from γ₀ (atan2 gives it modulo a turn), and α = θ − γ with it.
-    fn finish_samples(&self, samples: &mut [Sample]) {
-        let mut previous = self.gamma0;
-        for s in samples {
-            let theta = s.alpha + s.gamma;
-            s.gamma = nearest_branch(s.gamma, previous);
-            s.alpha = theta - s.gamma;
-            previous = s.gamma;
-        }
+    fn continue_sample(&self, s: &mut Sample, previous: Option<&Sample>) {
+        let theta = s.alpha + s.gamma;
+        s.gamma = nearest_branch(s.gamma, previous.map_or(self.gamma0, |p| p.gamma));
+        s.alpha = theta - s.gamma;
     }
 }
 

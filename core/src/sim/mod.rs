@@ -2,6 +2,7 @@
 //! [`crate::run`], which validates first.
 
 pub mod analytic;
+pub mod digest;
 pub mod mode;
 mod record;
 pub mod summary;
@@ -14,8 +15,8 @@ use crate::model::reduced::Reduced;
 use crate::model::{Inputs, ModelKind, SolverKind, Valid, Wind};
 use crate::solver::{Dopri5, Options, Rosenbrock23, SolveError, integrate};
 use analytic::Analytic;
-pub use record::PointKind;
 use record::Recorder;
+pub use record::{Keep, PointKind};
 use std::sync::atomic::AtomicBool;
 use summary::Summary;
 
@@ -26,10 +27,14 @@ pub const STEP_BUDGET: u64 = 2_000_000;
 /// The result of one run.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Run {
-    /// The output grid plus every event, in time order.
+    /// The output grid (or the part of it that [`Keep`] asked for) plus every event, in
+    /// time order.
     pub samples: Vec<Sample>,
     pub kinds: Vec<PointKind>,
     pub summary: Summary,
+    /// Whether α swept 180° or more between consecutive turning points, or between the
+    /// start and the first or the last and the impact; `None` if the run never landed.
+    pub tumbled_before_impact: Option<bool>,
 }
 
 impl Run {
@@ -53,25 +58,36 @@ pub fn run_with_step_budget(
     cancel: &AtomicBool,
     budget: u64,
 ) -> Result<Run, SolveError> {
+    run_with(inputs, cancel, budget, Keep::All)
+}
+
+/// [`run`] with another step budget, keeping the points `keep` asks for.
+pub fn run_with(
+    inputs: Valid,
+    cancel: &AtomicBool,
+    budget: u64,
+    keep: Keep,
+) -> Result<Run, SolveError> {
     let inputs = inputs.inputs();
     let body = Body::new(inputs);
     let initial = initial_of(inputs);
     let stop = inputs.run.stop_at_ground;
+    let limits = (budget, keep);
     match inputs.run.model {
         ModelKind::Reduced => solve(
             Reduced::new(body, inputs.run.root, stop, initial),
             inputs,
             cancel,
-            budget,
+            limits,
         ),
-        ModelKind::Direct => solve(Direct::new(body, stop, initial), inputs, cancel, budget),
+        ModelKind::Direct => solve(Direct::new(body, stop, initial), inputs, cancel, limits),
         ModelKind::Planar => {
             let wind = Wind::new(&inputs.wind);
             solve(
                 Planar::new(body, wind, stop, initial),
                 inputs,
                 cancel,
-                budget,
+                limits,
             )
         }
     }
@@ -93,7 +109,7 @@ pub fn run_planar_with_gravity(
         initial_of(inputs),
         gravity,
     );
-    solve(sys, inputs, cancel, STEP_BUDGET)
+    solve(sys, inputs, cancel, (STEP_BUDGET, Keep::All))
 }
 
 /// (α₀, α̇₀, V₀, γ₀) in radians and m/s.
@@ -107,11 +123,11 @@ fn initial_of(inputs: &Inputs) -> [f64; 4] {
     ]
 }
 
-fn solve<F: Formulation>(
+fn solve<F: Formulation + Clone>(
     mut sys: F,
     inputs: &Inputs,
     cancel: &AtomicBool,
-    budget: u64,
+    (budget, keep): (u64, Keep),
 ) -> Result<Run, SolveError> {
     let r = &inputs.run;
     // No step is longer than two output steps: two zeros of α̇ or C_M inside one step would
@@ -122,8 +138,6 @@ fn solve<F: Formulation>(
         max_step: 2.0 * r.output_step_s,
         ..Options::adaptive(r.rtol, r.atol)
     };
-    let kinds = (0..sys.events().len()).map(|i| sys.event_kind(i)).collect();
-    let mut recorder = Recorder::new(r.output_step_s, r.duration_s, kinds);
     let y0 = sys.initial_state();
     let initial = sys.sample(0.0, &y0);
     // A body that starts on the ground moving down has landed at t = 0.
@@ -133,6 +147,13 @@ fn solve<F: Formulation>(
     } else {
         r.duration_s
     };
+    let mut recorder = Recorder::new(
+        sys.clone(),
+        r.output_step_s,
+        r.duration_s,
+        keep,
+        lands_at_start,
+    );
     let outcome = match r.solver {
         SolverKind::Dopri5 => integrate(
             &mut sys,
@@ -153,31 +174,22 @@ fn solve<F: Formulation>(
             &mut recorder,
         ),
     }?;
-    let points = recorder.finish(outcome.t, outcome.y);
-    let mut samples: Vec<Sample> = points.iter().map(|(t, y, _)| sys.sample(*t, y)).collect();
-    sys.finish_samples(&mut samples);
-    let mut kinds: Vec<PointKind> = points.iter().map(|p| p.2).collect();
-    if lands_at_start {
-        kinds[0] = PointKind::Impact;
-    }
-    let turning: Vec<usize> = (0..kinds.len())
-        .filter(|&i| kinds[i] == PointKind::TurningPoint)
-        .collect();
-    let fall_mode = mode::analyse(&samples, &turning);
+    recorder.finish(outcome.t, outcome.y);
+    let digest = &recorder.digest;
+    let fall_mode = mode::analyse(digest);
     let body = sys.body();
     let analytic = Analytic::new(body, body.initial_density());
-    let impact = impact_index(&kinds).map(|i| &samples[i]);
     let summary = Summary::new(
         (r.model, r.root, r.solver),
         fall_mode,
         analytic,
-        &samples,
-        impact,
+        digest,
         outcome.stats,
     );
     Ok(Run {
-        samples,
-        kinds,
+        tumbled_before_impact: digest.tumbled_before_impact(),
+        samples: recorder.samples,
+        kinds: recorder.point_kinds,
         summary,
     })
 }

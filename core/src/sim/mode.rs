@@ -1,6 +1,6 @@
 //! Fall-mode analysis (docs/model.md, "Fall modes"): does the body oscillate, tumble, or change between them?
 
-use crate::model::formulation::Sample;
+use super::digest::{Digest, Stretch};
 use serde::Serialize;
 use std::f64::consts::PI;
 
@@ -51,16 +51,8 @@ pub fn wrap_deg(a: f64) -> f64 {
     (a + 180.0).rem_euclid(360.0) - 180.0
 }
 
-fn range(samples: &[Sample], value: impl Fn(&Sample) -> f64) -> Option<(f64, f64)> {
-    samples.iter().map(value).fold(None, |acc, v| match acc {
-        None => Some((v, v)),
-        Some((lo, hi)) => Some((lo.min(v), hi.max(v))),
-    })
-}
-
-/// Classifies the run from its time series (sorted by t) and the indices in it of the turning
-/// points, the zeros of α̇ after t = 0.
-pub fn analyse(samples: &[Sample], turning: &[usize]) -> FallMode {
+/// Classifies the run from the digest of its points.
+pub fn analyse(digest: &Digest) -> FallMode {
     let mut mode = FallMode {
         kind: ModeKind::Undetermined,
         period_s: None,
@@ -70,29 +62,30 @@ pub fn analyse(samples: &[Sample], turning: &[usize]) -> FallMode {
         alpha_rate_max_rad_s: None,
         transition_time_s: None,
     };
-    let (Some(first), Some(last)) = (samples.first(), samples.last()) else {
+    let (Some(first), Some(last)) = (digest.first, digest.last) else {
         return mode;
     };
-    let rate_range = |part: &[Sample], mode: &mut FallMode| {
-        if let Some((lo, hi)) = range(part, |s| s.alpha_rate) {
+    let rate_range = |part: Stretch, mode: &mut FallMode| {
+        if let Some((lo, hi)) = part.alpha_rate.get() {
             mode.alpha_rate_min_rad_s = Some(lo);
             mode.alpha_rate_max_rad_s = Some(hi);
         }
     };
-    let Some(&i_n) = turning.last() else {
+    let turning = &digest.turning;
+    let n = turning.len();
+    let Some(tp_n) = turning.last() else {
         if (last.alpha - first.alpha).abs() >= PI {
             mode.kind = ModeKind::FullRevolution;
-            rate_range(samples, &mut mode);
+            rate_range(digest.between(0, 1), &mut mode);
         }
         return mode;
     };
-    let n = turning.len();
-    let tail = (last.alpha - samples[i_n].alpha).abs();
+    let tail = (last.alpha - tp_n.alpha).abs();
 
     if tail >= PI {
         mode.kind = ModeKind::OmToFrm;
-        mode.transition_time_s = Some(samples[i_n].t);
-        rate_range(&samples[i_n..], &mut mode);
+        mode.transition_time_s = Some(tp_n.t);
+        rate_range(digest.between(n, n + 1), &mut mode);
         return mode;
     }
     // Rule 3: the last stretch between turning points (t₀ = 0 included) that swept half a
@@ -101,7 +94,7 @@ pub fn analyse(samples: &[Sample], turning: &[usize]) -> FallMode {
         if k == 0 {
             first.alpha
         } else {
-            samples[turning[k - 1]].alpha
+            turning[k - 1].alpha
         }
     };
     let tumbled_until = (1..=n).rev().find(|&k| (at(k) - at(k - 1)).abs() >= PI);
@@ -109,16 +102,17 @@ pub fn analyse(samples: &[Sample], turning: &[usize]) -> FallMode {
     if n < j + 1 {
         return mode;
     }
-    let i_j = turning[j - 1];
+    let tp_j = turning[j - 1];
     mode.kind = if tumbled_until.is_some() {
-        mode.transition_time_s = Some(samples[i_j].t);
+        mode.transition_time_s = Some(tp_j.t);
         ModeKind::FrmToOm
     } else {
         ModeKind::Oscillatory
     };
-    let oscillating = &samples[i_j..=i_n];
-    mode.period_s = Some(2.0 * (samples[i_n].t - samples[i_j].t) / (n - j) as f64);
-    if let Some((lo, hi)) = range(oscillating, |s| s.alpha) {
+    // From turning point j to turning point n: marks j to n.
+    let oscillating = digest.between(j, n);
+    mode.period_s = Some(2.0 * (tp_n.t - tp_j.t) / (n - j) as f64);
+    if let Some((lo, hi)) = oscillating.alpha.get() {
         mode.centre_deg = Some(wrap_deg((0.5 * (lo + hi)).to_degrees()));
         mode.amplitude_deg = Some((0.5 * (hi - lo)).to_degrees());
     }
@@ -129,6 +123,11 @@ pub fn analyse(samples: &[Sample], turning: &[usize]) -> FallMode {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::formulation::Sample;
+
+    fn analyse(samples: &[Sample], turning: &[usize]) -> FallMode {
+        super::analyse(&Digest::of_series(samples, turning))
+    }
 
     fn series(alpha: impl Fn(f64) -> f64, rate: impl Fn(f64) -> f64, t_end: f64) -> Vec<Sample> {
         (0..=(t_end as usize * 10))

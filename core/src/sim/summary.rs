@@ -1,6 +1,7 @@
 //! The summary of one run, in the shape of `tumble run --format json` (`docs/cli.md`).
 
 use super::analytic::Analytic;
+use super::digest::Digest;
 use super::mode::FallMode;
 use crate::model::formulation::Sample;
 use crate::model::{ModelKind, Root, SolverKind};
@@ -60,28 +61,25 @@ impl Summary {
         settings: (ModelKind, Root, SolverKind),
         mode: FallMode,
         analytic: Analytic,
-        samples: &[Sample],
-        impact: Option<&Sample>,
+        digest: &Digest,
         stats: Stats,
     ) -> Self {
-        let last = samples.last().copied().unwrap_or_default();
-        let (gamma_min, gamma_max) = range(samples.iter().map(|s| s.gamma));
-        let (pitch_min, pitch_max) = range(samples.iter().map(Sample::pitch));
+        let last = digest.last.unwrap_or_default();
+        let nothing = (f64::INFINITY, f64::NEG_INFINITY);
+        let (gamma_min, gamma_max) = digest.gamma.get().unwrap_or(nothing);
+        let (pitch_min, pitch_max) = digest.pitch.get().unwrap_or(nothing);
         Self {
             model: settings.0,
             root: settings.0.has_root().then_some(settings.1),
             solver: settings.2,
             mode,
-            alpha_acc_max_rad_s2: samples
-                .iter()
-                .map(|s| s.alpha_acc.abs())
-                .fold(0.0, f64::max),
+            alpha_acc_max_rad_s2: digest.alpha_acc_max,
             analytic,
             gamma_min_deg: gamma_min.to_degrees(),
             gamma_max_deg: gamma_max.to_degrees(),
             pitch_min_deg: pitch_min.to_degrees(),
             pitch_max_deg: pitch_max.to_degrees(),
-            impact: impact.map(Impact::from_sample),
+            impact: digest.impact.as_ref().map(Impact::from_sample),
             end: End {
                 time_s: last.t,
                 x_m: last.x,
@@ -92,10 +90,4 @@ impl Summary {
             stats,
         }
     }
-}
-
-fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
-    values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
-        (lo.min(v), hi.max(v))
-    })
 }

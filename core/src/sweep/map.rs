@@ -5,6 +5,7 @@ use super::{self as sweep, Cancelled, Control, MAX_RUNS, SweepError};
 use crate::RunError;
 use crate::model::Inputs;
 use crate::model::body::Body;
+use crate::sim::Keep;
 use crate::sim::mode::{FallMode, ModeKind};
 
 /// A map axis's values from a list or a range, sorted, with duplicates dropped.
@@ -139,7 +140,7 @@ pub fn map(
         });
     }
     let jobs = cell_inputs(base, (x_key, xs), (y_key, ys))?;
-    let modes = match sweep::run_all(&jobs, control, |run| run.summary.mode) {
+    let modes = match sweep::run_all(&jobs, control, Keep::Events, |run| run.summary.mode) {
         Ok(modes) => modes,
         Err(c) => return Ok(Err(c)),
     };

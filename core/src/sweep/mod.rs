@@ -9,7 +9,7 @@ use crate::RunError;
 use crate::model::{Inputs, ModelKind, Root};
 use crate::preset::fields::{self, Kind};
 use crate::preset::{Field, InputError, validate};
-use crate::sim::Run;
+use crate::sim::{Keep, Run};
 use crate::solver::SolveError;
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -153,11 +153,12 @@ pub fn cases(
     Ok(out)
 }
 
-/// Runs every job on rayon's current pool and returns `keep(run)` (or the run's error) for
-/// each, in the order of `jobs`. `keep` lets a caller drop the time series it does not need.
+/// Runs every job on rayon's current pool, recording the points `points` asks for, and
+/// returns `keep(run)` (or the run's error) for each, in the order of `jobs`.
 pub fn run_all<T, F>(
     jobs: &[Inputs],
     control: &Control,
+    points: Keep,
     keep: F,
 ) -> Result<Vec<Result<T, RunError>>, Cancelled>
 where
@@ -173,7 +174,7 @@ where
             let result = if control.cancel.load(Ordering::Relaxed) {
                 Err(RunError::Solve(SolveError::Cancelled { t: 0.0 }))
             } else {
-                crate::run(inputs, control.cancel).map(&keep)
+                crate::run_keeping(inputs, control.cancel, points).map(&keep)
             };
             (control.on_done)(done.fetch_add(1, Ordering::Relaxed) + 1);
             result

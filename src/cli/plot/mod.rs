@@ -4,11 +4,9 @@
 
 mod curves;
 mod map;
-mod thin;
 
 pub use curves::{Curve, Curves};
 pub use map::ModeMap;
-pub use thin::thin;
 
 use super::CliError;
 use plotters::coord::Shift;
