@@ -5,7 +5,7 @@
 //! hard links is rewritten in place from the complete temporary copy instead, so the links
 //! stay one file. A symlink is followed to the file it names. A
 //! character device or a FIFO (`/dev/null`, `/dev/stdout`, a pipe) is written directly, never
-//! replaced.
+//! replaced; a reader that closes such a pipe early is not an error.
 
 use std::fs::{self, File, Permissions};
 use std::io::Write;
@@ -85,9 +85,14 @@ pub fn write_atomically(
                 .write(true)
                 .open(device)
                 .map_err(io)?;
-            file.write_all(contents.as_ref())
+            match file
+                .write_all(contents.as_ref())
                 .and_then(|()| file.flush())
-                .map_err(io)
+            {
+                // A reader that closes its pipe early (`| head`) chose to read no more.
+                Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+                other => other.map_err(io),
+            }
         }
         Target::Replace {
             path: target,
@@ -230,6 +235,13 @@ pub fn remove_unfinished() {
 
 fn prepare(path: &Path, force: bool) -> Result<Target, WriteError> {
     let shown = || path.display().to_string();
+    // Through the kernel's own links first: `/dev/stdout` on a pipe ends in
+    // `/proc/self/fd/1 -> pipe:[…]`, a name no folder holds, which only opening it resolves.
+    if let Ok(m) = fs::metadata(path)
+        && is_device_or_fifo(&m)
+    {
+        return Ok(Target::Direct(path.to_path_buf()));
+    }
     let target = follow_links(path).map_err(|e| WriteError::Io {
         path: shown(),
         reason: plain(&e),

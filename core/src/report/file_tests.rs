@@ -109,10 +109,11 @@ fn a_fifo_is_written_directly() {
     let dir = tempfile::tempdir().unwrap();
     let fifo = dir.path().join("pipe");
     let made = std::process::Command::new("mkfifo").arg(&fifo).status();
-    if !made.is_ok_and(|s| s.success()) {
-        eprintln!("skipped: mkfifo is not available");
-        return;
-    }
+    assert!(
+        made.is_ok_and(|s| s.success()),
+        "mkfifo (coreutils) could not make {}",
+        fifo.display()
+    );
     let reader = {
         let fifo = fifo.clone();
         std::thread::spawn(move || fs::read_to_string(fifo).unwrap())
@@ -120,6 +121,35 @@ fn a_fifo_is_written_directly() {
     write_atomically(&fifo, "through the pipe", false).unwrap();
     assert_eq!(reader.join().unwrap(), "through the pipe");
     assert!(fs::metadata(&fifo).unwrap().file_type().is_fifo());
+}
+
+#[test]
+fn an_anonymous_pipe_named_through_proc_is_written_directly() {
+    use std::os::fd::AsRawFd;
+    let (mut reader, writer) = std::io::pipe().unwrap();
+    // What `/dev/stdout` leads to when stdout is a pipe: a link to `pipe:[inode]`.
+    let path = PathBuf::from(format!("/proc/self/fd/{}", writer.as_raw_fd()));
+    let link = fs::read_link(&path).unwrap();
+    assert!(
+        link.to_string_lossy().starts_with("pipe:"),
+        "{}",
+        link.display()
+    );
+    write_atomically(&path, "through /proc", false).unwrap();
+    check(&path, false).unwrap();
+    drop(writer);
+    let mut read = String::new();
+    std::io::Read::read_to_string(&mut reader, &mut read).unwrap();
+    assert_eq!(read, "through /proc");
+}
+
+#[test]
+fn a_pipe_its_reader_closed_is_not_an_error() {
+    use std::os::fd::AsRawFd;
+    let (reader, writer) = std::io::pipe().unwrap();
+    drop(reader);
+    let path = PathBuf::from(format!("/proc/self/fd/{}", writer.as_raw_fd()));
+    write_atomically(&path, "nobody reads this", false).unwrap();
 }
 
 #[test]
