@@ -46,6 +46,9 @@ pub struct MapArgs {
     /// Also draw the map to FILE.svg or FILE.png (one model only).
     #[arg(long, value_name = "FILE")]
     pub plot: Option<PathBuf>,
+    /// The figure's format when the --plot name does not end in .svg or .png (e.g. /dev/stdout).
+    #[arg(long, value_enum, value_name = "FORMAT", requires = "plot")]
+    pub plot_format: Option<super::plot::PlotFormat>,
 }
 
 fn axis(
@@ -74,8 +77,8 @@ pub fn run(args: MapArgs) -> Result<(), CliError> {
         args.models.as_deref(),
         &ModelKind::NAMES.join(", "),
     )?;
+    let plot = plot::Target::of(args.plot.as_deref(), args.plot_format)?;
     if let Some(path) = &args.plot {
-        plot::check_path(path)?;
         if models.len() > 1 {
             return Err(CliError::Usage(format!(
                 "--plot {}: a figure holds one map; give one model to --models",
@@ -159,10 +162,10 @@ pub fn run(args: MapArgs) -> Result<(), CliError> {
     outputs.emit(&text)?;
     let base = &bases[0];
     let grid = &grids[0];
-    if let Some(path) = &args.plot {
+    if let Some(target) = &plot {
         let desc = |f: &Field| format!("{} ({}, {})", f.label, f.key, f.unit);
         plot::save(
-            path,
+            target,
             &plot::ModeMap {
                 title: format!("{}: fall mode", base.name),
                 x_desc: desc(xf),

@@ -76,6 +76,9 @@ pub struct Output {
     /// Draw the impact-X histogram by mode and its empirical CDF to FILE.svg or FILE.png.
     #[arg(long, value_name = "FILE")]
     pub plot: Option<PathBuf>,
+    /// The figure's format when the --plot name does not end in .svg or .png (e.g. /dev/stdout).
+    #[arg(long, value_enum, value_name = "FORMAT", requires = "plot")]
+    pub plot_format: Option<super::plot::PlotFormat>,
     /// Replace a read-only --out or --plot file instead of refusing it.
     #[arg(long)]
     pub force: bool,
@@ -108,9 +111,7 @@ pub fn check_output(output: &Output, preset: &str) -> Result<(), CliError> {
             path.display()
         )));
     }
-    if let Some(path) = &output.plot {
-        super::plot::check_path(path)?;
-    }
+    super::plot::Target::of(output.plot.as_deref(), output.plot_format)?;
     super::output::Outputs {
         out: output.out.as_deref(),
         plot: output.plot.as_deref(),
@@ -152,9 +153,15 @@ pub fn finish(done: &super::mc_exec::Done, output: &Output) -> Result<(), CliErr
         McFormat::Json => tumble_core::report::json(&done.summary),
         McFormat::Table => super::mc_table::table(&done.summary, &done.accumulator),
     };
-    emit(&text, None, false)?;
-    if let Some(path) = &output.plot {
-        super::mc_plot::save(path, &done.summary, &done.accumulator, output.force)?;
+    let plot = super::plot::Target::of(output.plot.as_deref(), output.plot_format)?;
+    if !plot
+        .as_ref()
+        .is_some_and(|t| super::output::figure_takes_stdout(&t.path))
+    {
+        emit(&text, None, false)?;
+    }
+    if let Some(target) = &plot {
+        super::mc_plot::save(target, &done.summary, &done.accumulator, output.force)?;
     }
     Ok(())
 }

@@ -7,7 +7,6 @@ use super::CliError;
 use super::plot::{DrawResult, Figure};
 use plotters::coord::Shift;
 use plotters::prelude::*;
-use std::path::Path;
 use tumble_core::dispersion::Accumulator;
 use tumble_core::dispersion::stats::Tolerance;
 use tumble_core::dispersion::summary::{KINDS, Summary};
@@ -231,10 +230,10 @@ impl Figure for Footprint {
 }
 
 pub fn save(
-    path: &Path,
+    target: &super::plot::Target,
     summary: &Summary,
     acc: &Accumulator,
     force: bool,
 ) -> Result<(), CliError> {
-    super::plot::save(path, &Footprint::new(summary, acc), force)
+    super::plot::save(target, &Footprint::new(summary, acc), force)
 }

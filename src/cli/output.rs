@@ -40,8 +40,12 @@ impl Outputs<'_> {
         Ok(())
     }
 
-    /// Prints `text` to stdout, or writes it to `--out` whole.
+    /// Prints `text` to stdout, or writes it to `--out` whole; leaves it out when the figure
+    /// takes stdout and there is no `--out`.
     pub fn emit(&self, text: &str) -> Result<(), CliError> {
+        if self.out.is_none() && self.plot.is_some_and(figure_takes_stdout) {
+            return Ok(());
+        }
         emit(text, self.out, self.force)
     }
 }
@@ -57,6 +61,26 @@ pub fn emit(text: &str, out: Option<&Path>, force: bool) -> Result<(), CliError>
 /// Writes `bytes` to `path` whole (a figure).
 pub fn emit_bytes(bytes: &[u8], path: &Path, force: bool) -> Result<(), CliError> {
     report::write_atomically(path, bytes, force).map_err(CliError::File)
+}
+
+/// Whether `--plot path` is stdout itself (`/dev/stdout`, `/dev/fd/1`, the file stdout is
+/// redirected to) while stdout is not a terminal: the figure is then all that goes there, since
+/// a table around it would spoil the SVG or PNG a pipe reads. On a terminal both are shown.
+pub fn figure_takes_stdout(path: &Path) -> bool {
+    use std::io::IsTerminal;
+    use std::os::fd::AsFd;
+    use std::os::unix::fs::MetadataExt;
+    let stdout = std::io::stdout();
+    if stdout.is_terminal() {
+        return false;
+    }
+    let Ok(fd) = stdout.as_fd().try_clone_to_owned() else {
+        return false;
+    };
+    match (std::fs::File::from(fd).metadata(), std::fs::metadata(path)) {
+        (Ok(out), Ok(plot)) => out.dev() == plot.dev() && out.ino() == plot.ino(),
+        _ => false,
+    }
 }
 
 fn print(text: &str) -> Result<(), CliError> {

@@ -16,6 +16,9 @@ pub struct RunArgs {
     /// Also draw the trajectory, α(t) and V(t) to FILE.svg or FILE.png.
     #[arg(long, value_name = "FILE")]
     pub plot: Option<PathBuf>,
+    /// The figure's format when the --plot name does not end in .svg or .png (e.g. /dev/stdout).
+    #[arg(long, value_enum, value_name = "FORMAT", requires = "plot")]
+    pub plot_format: Option<super::plot::PlotFormat>,
 }
 
 /// Loads a preset and applies `--set` overrides: shared by every command that runs one.
@@ -27,9 +30,7 @@ pub fn load_inputs(name: &str, set: &[String]) -> Result<tumble_core::model::Inp
 
 pub fn run(args: RunArgs) -> Result<(), CliError> {
     let inputs = load_inputs(&args.preset, &args.shared.set)?;
-    if let Some(path) = &args.plot {
-        super::plot::check_path(path)?;
-    }
+    let plot = super::plot::Target::of(args.plot.as_deref(), args.plot_format)?;
     let outputs = args.shared.outputs(args.plot.as_deref());
     outputs.check(&args.preset)?;
     let result = tumble_core::run(&inputs, &AtomicBool::new(false)).map_err(|e| match e {
@@ -42,9 +43,9 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
         Format::Csv => report::time_series_csv(&result.samples),
     };
     outputs.emit(&text)?;
-    match &args.plot {
-        Some(path) => super::plot::save(
-            path,
+    match &plot {
+        Some(target) => super::plot::save(
+            target,
             &super::plot::Curves::single(&inputs, &result),
             outputs.force,
         ),

@@ -45,6 +45,9 @@ pub struct SweepArgs {
     /// Also draw trajectories, α(t) and V(t) of every run to FILE.svg or FILE.png.
     #[arg(long, value_name = "FILE")]
     pub plot: Option<PathBuf>,
+    /// The figure's format when the --plot name does not end in .svg or .png (e.g. /dev/stdout).
+    #[arg(long, value_enum, value_name = "FORMAT", requires = "plot")]
+    pub plot_format: Option<super::plot::PlotFormat>,
 }
 
 /// A sweep's problem as one line naming the flag.
@@ -105,9 +108,7 @@ pub fn run(args: SweepArgs) -> Result<(), CliError> {
         args.models.as_deref(),
         &ModelKind::NAMES.join(", "),
     )?;
-    if let Some(path) = &args.plot {
-        plot::check_path(path)?;
-    }
+    let plot = plot::Target::of(args.plot.as_deref(), args.plot_format)?;
     let outputs = args.shared.outputs(args.plot.as_deref());
     outputs.check(&args.preset)?;
     let cases = sweep::cases(&base, field.key, &values, &models, &roots)
@@ -151,8 +152,8 @@ pub fn run(args: SweepArgs) -> Result<(), CliError> {
         Format::Csv => rows.csv(),
     };
     outputs.emit(&text)?;
-    if let Some(path) = &args.plot {
-        plot::save(path, &rows.figure(), outputs.force)?;
+    if let Some(target) = &plot {
+        plot::save(target, &rows.figure(), outputs.force)?;
     }
     rows.failure()
 }

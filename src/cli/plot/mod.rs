@@ -1,20 +1,22 @@
-//! `--plot FILE.svg|FILE.png` for `run`, `sweep` and `map`: the figures a report would show.
+//! `--plot FILE.svg|FILE.png` (or `--plot-format`) for `run`, `sweep`, `map` and `mc`: the
+//! figures a report would show.
 //! Text is drawn with the DejaVu Sans font kept in `assets/` (pure Rust through ab_glyph), so a
 //! PNG needs no fontconfig or freetype on the machine.
 
 mod curves;
 mod map;
+mod target;
 mod thin;
 
 pub use curves::{Curve, Curves};
 pub use map::ModeMap;
+pub use target::{PlotFormat, Target};
 pub use thin::thin;
 
 use super::CliError;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::error::Error;
-use std::path::Path;
 
 /// Most curves one figure overlays: past that a sweep's plot is a smear, not a figure.
 pub const MAX_CURVES: usize = 100;
@@ -32,47 +34,19 @@ pub trait Figure {
         DB::ErrorType: 'static;
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Kind {
-    Svg,
-    Png,
-}
-
-/// Checks that the path names a figure kind; done before any run, so a typo costs nothing.
-pub fn check_path(path: &Path) -> Result<(), CliError> {
-    kind(path).map(|_| ())
-}
-
-fn kind(path: &Path) -> Result<Kind, CliError> {
-    match path
-        .extension()
-        .and_then(|e| e.to_str())
-        .map(str::to_ascii_lowercase)
-        .as_deref()
-    {
-        Some("svg") => Ok(Kind::Svg),
-        Some("png") => Ok(Kind::Png),
-        _ => Err(CliError::Usage(format!(
-            "--plot {}: the file name must end in .svg or .png",
-            path.display()
-        ))),
-    }
-}
-
-/// Draws the figure, as SVG or PNG by the extension of `path`, and writes it there whole.
-pub fn save(path: &Path, figure: &impl Figure, force: bool) -> Result<(), CliError> {
-    let kind = kind(path)?;
-    let drawn = match kind {
-        Kind::Svg => svg(figure),
-        Kind::Png => png(figure),
+/// Draws the figure in the target's format and writes it there whole.
+pub fn save(target: &Target, figure: &impl Figure, force: bool) -> Result<(), CliError> {
+    let drawn = match target.format {
+        PlotFormat::Svg => svg(figure),
+        PlotFormat::Png => png(figure),
     };
     let bytes = drawn.map_err(|e| {
         CliError::Failed(format!(
             "--plot {}: cannot draw the figure: {e}",
-            tumble_core::report::quote(&path.display().to_string())
+            tumble_core::report::quote(&target.path.display().to_string())
         ))
     })?;
-    super::emit_bytes(&bytes, path, force)
+    super::emit_bytes(&bytes, &target.path, force)
 }
 
 fn register_font() {
