@@ -1,13 +1,23 @@
 //! How much work a sweep or map asks for, estimated before it starts, so that one typo in a
 //! range cannot start tens of hours of runs.
+//!
+//! A formula from the inputs alone ([`expected_steps`]) knows the output grid and the initial
+//! spin but not the physics: a light body that starts spinning faster deep in the atmosphere
+//! takes five times its steps (light-debris-65km: 630 foreseen, 3065 taken), a heavy one that
+//! lands early a tenth (ariane5-frm-planar). So a few runs of each formulation are probed,
+//! each stopped after [`PROBE_STEPS`], and their steps against the formula's scale the
+//! formula for every run of that formulation.
 
-use crate::model::Inputs;
+use crate::model::{Inputs, ModelKind};
 use crate::sim::STEP_BUDGET;
+use crate::solver::SolveError;
+use rayon::prelude::*;
+use std::sync::atomic::AtomicBool;
 
-/// Solver steps one run is expected to take: enough to cover its output grid (no step spans
-/// more than two output steps) and to resolve its initial pitch rate (about
-/// [`STEPS_PER_TURN`] per turn), plus a few hundred for the motion itself; at most the step
-/// budget, where a run gives up.
+/// Solver steps one run is expected to take by its inputs alone: enough to cover its output
+/// grid (no step spans more than two output steps) and to resolve its initial pitch rate
+/// (about [`STEPS_PER_TURN`] per turn), plus a few hundred for the motion itself; at most the
+/// step budget, where a run gives up.
 pub fn expected_steps(inputs: &Inputs) -> f64 {
     let r = &inputs.run;
     let grid = r.duration_s / (2.0 * r.output_step_s);
@@ -24,6 +34,40 @@ pub const STEPS_PER_TURN: f64 = 20.0;
 pub const STEPS_PER_CORE_SECOND: f64 = 6e5;
 /// Most work a sweep or map starts without being told to: about ten minutes on one core.
 pub const MAX_STEPS: f64 = 6e5 * 600.0;
+/// Steps after which a probe stops and its rate so far is carried to the run's end: about
+/// 30 ms of one core, well past the few thousand any preset takes whole.
+pub const PROBE_STEPS: u64 = 20_000;
+/// Runs probed per formulation, spread evenly over its runs.
+pub const PROBES_PER_MODEL: usize = 4;
+
+/// Whether `runs` runs could be above [`MAX_STEPS`] at all: each stops at its step budget, so
+/// fewer than 180 never are, and need no estimate.
+pub fn may_be_large(runs: usize) -> bool {
+    runs as f64 * STEP_BUDGET as f64 > MAX_STEPS
+}
+
+/// The steps `inputs` takes, from a run stopped after [`PROBE_STEPS`]: exact if it ends
+/// before, else its steps so far carried at the same rate to `run.duration_s`. `None` when
+/// it fails early for another reason (its inputs, the solver), which says nothing of its cost.
+pub fn probed_steps(inputs: &Inputs) -> Option<f64> {
+    let never = AtomicBool::new(false);
+    let budget = STEP_BUDGET as f64;
+    match crate::run_with_step_budget(inputs, &never, PROBE_STEPS) {
+        Ok(run) => {
+            let s = &run.summary.stats;
+            Some((s.steps_accepted + s.steps_rejected) as f64)
+        }
+        Err(crate::RunError::Solve(SolveError::StepBudget { t, steps })) => {
+            let rate = steps as f64 / t;
+            Some(if t > 0.0 {
+                (rate * inputs.run.duration_s).min(budget)
+            } else {
+                budget
+            })
+        }
+        Err(_) => None,
+    }
+}
 
 /// The expected work of some runs.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -33,10 +77,30 @@ pub struct Work {
 }
 
 impl Work {
+    /// The formula's steps of every run, scaled per formulation by its probes' steps against
+    /// the formula's (see the module comment); each run at most its step budget.
     pub fn of(jobs: &[Inputs]) -> Self {
+        let formula: Vec<f64> = jobs.iter().map(expected_steps).collect();
+        let mut models: Vec<ModelKind> = Vec::new();
+        for job in jobs {
+            if !models.contains(&job.run.model) {
+                models.push(job.run.model);
+            }
+        }
+        let mut steps = 0.0;
+        for model in models {
+            let runs: Vec<usize> = (0..jobs.len())
+                .filter(|&i| jobs[i].run.model == model)
+                .collect();
+            let scale = scale(&runs, jobs, &formula);
+            steps += runs
+                .iter()
+                .map(|&i| (formula[i] * scale).min(STEP_BUDGET as f64))
+                .sum::<f64>();
+        }
         Work {
             runs: jobs.len(),
-            steps: jobs.iter().map(expected_steps).sum(),
+            steps,
         }
     }
 
@@ -47,6 +111,27 @@ impl Work {
 
     pub fn is_large(&self) -> bool {
         self.steps > MAX_STEPS
+    }
+}
+
+/// Probed steps over the formula's, for [`PROBES_PER_MODEL`] of `runs` spread evenly (the
+/// first and the last among them); a probe that fails early counts as the formula.
+fn scale(runs: &[usize], jobs: &[Inputs], formula: &[f64]) -> f64 {
+    let n = runs.len();
+    let k = n.min(PROBES_PER_MODEL);
+    let picked: Vec<usize> = match k {
+        0 => return 1.0,
+        1 => vec![runs[0]],
+        _ => (0..k).map(|p| runs[p * (n - 1) / (k - 1)]).collect(),
+    };
+    let (probed, foreseen) = picked
+        .par_iter()
+        .map(|&i| (probed_steps(&jobs[i]).unwrap_or(formula[i]), formula[i]))
+        .reduce(|| (0.0, 0.0), |a, b| (a.0 + b.0, a.1 + b.1));
+    if foreseen > 0.0 {
+        probed / foreseen
+    } else {
+        1.0
     }
 }
 
