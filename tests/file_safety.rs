@@ -175,53 +175,6 @@ fn a_name_of_250_characters_works() {
     assert!(temporaries(dir.path()).is_empty());
 }
 
-/// Runs `args` as the unprivileged user `nobody` (through setpriv when this test is root).
-fn as_nobody(args: &[&str], dir: &Path) -> Option<Output> {
-    let root = Command::new("id").arg("-u").output().ok()?.stdout == b"0\n";
-    let mut command = if root {
-        let mut c = Command::new("setpriv");
-        c.args(["--reuid=65534", "--regid=65534", "--clear-groups"]);
-        c.arg(env!("CARGO_BIN_EXE_tumble"));
-        c
-    } else {
-        Command::new(env!("CARGO_BIN_EXE_tumble"))
-    };
-    command.args(args).current_dir(dir).output().ok()
-}
-
-#[test]
-fn a_folder_that_takes_no_new_file_is_refused_before_the_work() {
-    let dir = tempfile::tempdir().unwrap();
-    let locked = dir.path().join("locked");
-    fs::create_dir(&locked).unwrap();
-    fs::set_permissions(dir.path(), fs::Permissions::from_mode(0o755)).unwrap();
-    fs::set_permissions(&locked, fs::Permissions::from_mode(0o555)).unwrap();
-    let args = [
-        "sweep",
-        "--param",
-        "initial.alpha_deg",
-        "--range",
-        "0:90:0.01",
-        "--yes",
-        "--out",
-        "locked/out.csv",
-    ];
-    let Some(out) = as_nobody(&args, dir.path()) else {
-        eprintln!("skipped: cannot run as an unprivileged user here");
-        return;
-    };
-    if stderr(&out).contains("setpriv") {
-        eprintln!("skipped: setpriv failed: {}", stderr(&out));
-        return;
-    }
-    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
-    let e = stderr(&out);
-    assert!(
-        e.contains("cannot create a file in locked: Permission denied"),
-        "{e}"
-    );
-}
-
 #[test]
 fn sigterm_during_a_large_write_leaves_no_temporary_file() {
     let dir = tempfile::tempdir().unwrap();

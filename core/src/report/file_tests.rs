@@ -207,20 +207,3 @@ fn a_file_with_hard_links_is_rewritten_in_place_so_every_link_sees_it() {
     assert_eq!(fs::metadata(&path).unwrap().nlink(), 2);
     assert_eq!(names(dir.path()), ["other-name.csv", "out.csv"]);
 }
-
-#[test]
-fn root_keeps_the_owner_of_the_file_it_replaces() {
-    use std::os::unix::fs::MetadataExt;
-    let dir = tempfile::tempdir().unwrap();
-    let path = dir.path().join("theirs.csv");
-    fs::write(&path, "old").unwrap();
-    // Giving a file away needs root; anyone else cannot set up this case.
-    if std::os::unix::fs::chown(&path, Some(65534), Some(65534)).is_err() {
-        eprintln!("SKIPPED: not root, so no file of another owner can be made");
-        return;
-    }
-    write_atomically(&path, "new", false).unwrap();
-    let m = fs::metadata(&path).unwrap();
-    assert_eq!((m.uid(), m.gid()), (65534, 65534));
-    assert_eq!(fs::read_to_string(&path).unwrap(), "new");
-}

@@ -1,0 +1,192 @@
+//! The file tests that depend on who runs them: root replacing another user's file, and an
+//! unprivileged user meeting what it may not write. Where this machine cannot set a case up
+//! (not root; root without setpriv) the test is reported as ignored with the reason, and under
+//! `CI=true` it fails instead: CI runs as root and must run them all. libtest-mimic
+//! (harness = false) is what lets a test decide at run time that it is ignored.
+
+use libtest_mimic::{Arguments, Completion, Failed, Trial};
+use std::fs;
+use std::os::unix::fs::{MetadataExt, PermissionsExt};
+use std::path::Path;
+use std::process::{Command, ExitCode, Output};
+
+/// The uid and gid of `nobody`, who owns nothing here.
+const NOBODY: u32 = 65534;
+
+fn main() -> ExitCode {
+    let trials = vec![
+        needs_root(
+            "root_keeps_the_owner_of_the_file_it_replaces",
+            root_keeps_the_owner_of_the_file_it_replaces,
+        ),
+        needs_root(
+            "run_out_as_root_keeps_the_owner_of_the_file_it_replaces",
+            run_out_as_root_keeps_the_owner_of_the_file_it_replaces,
+        ),
+        needs_an_unprivileged_user(
+            "a_folder_that_takes_no_new_file_is_refused_before_the_work",
+            a_folder_that_takes_no_new_file_is_refused_before_the_work,
+        ),
+        needs_an_unprivileged_user(
+            "dev_full_fails_with_its_reason_for_an_unprivileged_user",
+            dev_full_fails_with_its_reason_for_an_unprivileged_user,
+        ),
+    ];
+    libtest_mimic::run(&Arguments::from_args(), trials).exit_code()
+}
+
+fn is_root() -> bool {
+    Command::new("id")
+        .arg("-u")
+        .output()
+        .is_ok_and(|o| o.stdout == b"0\n")
+}
+
+fn under_ci() -> bool {
+    std::env::var("CI").is_ok_and(|v| v == "true")
+}
+
+/// Ignored with `reason`, or failed under `CI=true`.
+fn cannot_set_up(reason: &str) -> Result<Completion, Failed> {
+    if under_ci() {
+        return Err(Failed::from(format!(
+            "{reason}: under CI=true this test must run (CI runs as root)"
+        )));
+    }
+    Ok(Completion::ignored_with(reason))
+}
+
+fn needs_root(name: &'static str, test: fn()) -> Trial {
+    Trial::ignorable_test(name, move || {
+        if !is_root() {
+            return cannot_set_up("needs root: only root can give a file to another owner");
+        }
+        test();
+        Ok(Completion::Completed)
+    })
+}
+
+/// Whether root can run a program as `nobody` here.
+fn setpriv_works() -> bool {
+    unprivileged(Command::new("setpriv"))
+        .arg("true")
+        .status()
+        .is_ok_and(|s| s.success())
+}
+
+fn unprivileged(mut setpriv: Command) -> Command {
+    setpriv.args([
+        format!("--reuid={NOBODY}"),
+        format!("--regid={NOBODY}"),
+        "--clear-groups".into(),
+    ]);
+    setpriv
+}
+
+fn needs_an_unprivileged_user(name: &'static str, test: fn()) -> Trial {
+    Trial::ignorable_test(name, move || {
+        if is_root() && !setpriv_works() {
+            return cannot_set_up("needs setpriv, to run as nobody from root");
+        }
+        test();
+        Ok(Completion::Completed)
+    })
+}
+
+/// Runs the binary with `args` in `dir` as an unprivileged user: this one, or `nobody`
+/// through setpriv when the test is root.
+fn tumble_unprivileged(args: &[&str], dir: &Path) -> Output {
+    let mut command = if is_root() {
+        let mut c = unprivileged(Command::new("setpriv"));
+        c.arg(env!("CARGO_BIN_EXE_tumble"));
+        c
+    } else {
+        Command::new(env!("CARGO_BIN_EXE_tumble"))
+    };
+    command
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .expect("the binary runs")
+}
+
+fn stderr(out: &Output) -> String {
+    String::from_utf8_lossy(&out.stderr).into_owned()
+}
+
+/// A folder every user may enter and read (a temporary folder is private to its maker).
+fn open_folder() -> tempfile::TempDir {
+    let dir = tempfile::tempdir().unwrap();
+    fs::set_permissions(dir.path(), fs::Permissions::from_mode(0o755)).unwrap();
+    dir
+}
+
+fn root_keeps_the_owner_of_the_file_it_replaces() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("theirs.csv");
+    fs::write(&path, "old").unwrap();
+    std::os::unix::fs::chown(&path, Some(NOBODY), Some(NOBODY)).unwrap();
+    tumble_core::report::write_atomically(&path, "new", false).unwrap();
+    let m = fs::metadata(&path).unwrap();
+    assert_eq!((m.uid(), m.gid()), (NOBODY, NOBODY));
+    assert_eq!(fs::read_to_string(&path).unwrap(), "new");
+}
+
+fn run_out_as_root_keeps_the_owner_of_the_file_it_replaces() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("theirs.json");
+    fs::write(&path, "old").unwrap();
+    fs::set_permissions(&path, fs::Permissions::from_mode(0o640)).unwrap();
+    std::os::unix::fs::chown(&path, Some(NOBODY), Some(NOBODY)).unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_tumble"))
+        .args(["run", "--format", "json", "--out"])
+        .arg(&path)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", stderr(&out));
+    let m = fs::metadata(&path).unwrap();
+    assert_eq!(
+        (m.uid(), m.gid(), m.mode() & 0o7777),
+        (NOBODY, NOBODY, 0o640)
+    );
+    assert!(fs::read_to_string(&path).unwrap().starts_with('{'));
+}
+
+fn a_folder_that_takes_no_new_file_is_refused_before_the_work() {
+    let dir = open_folder();
+    let locked = dir.path().join("locked");
+    fs::create_dir(&locked).unwrap();
+    fs::set_permissions(&locked, fs::Permissions::from_mode(0o555)).unwrap();
+    let args = [
+        "sweep",
+        "--param",
+        "initial.alpha_deg",
+        "--range",
+        "0:90:0.01",
+        "--yes",
+        "--out",
+        "locked/out.csv",
+    ];
+    let out = tumble_unprivileged(&args, dir.path());
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert_eq!(
+        stderr(&out),
+        "tumble: cannot write locked/out.csv: cannot create a file in locked: Permission denied\n"
+    );
+    assert_eq!(fs::read_dir(&locked).unwrap().count(), 0);
+}
+
+fn dev_full_fails_with_its_reason_for_an_unprivileged_user() {
+    let dir = open_folder();
+    let out_args: &[&str] = &["run", "--out", "/dev/full"];
+    let plot_args: &[&str] = &["run", "--plot", "/dev/full", "--plot-format", "svg"];
+    for args in [out_args, plot_args] {
+        let out = tumble_unprivileged(args, dir.path());
+        assert_eq!(out.status.code(), Some(1), "{args:?}: {}", stderr(&out));
+        assert_eq!(
+            stderr(&out),
+            "tumble: cannot write /dev/full: No space left on device\n",
+            "{args:?}"
+        );
+    }
+}
