@@ -73,6 +73,37 @@ fn control_characters_are_escaped_and_long_input_cut() {
     assert!(stderr(&out).len() < 400, "{}", stderr(&out).len());
 }
 
+/// A name titles every table and figure: a newline or an escape sequence in it would break
+/// the table, drive the terminal or make the SVG unreadable, so it is refused as input.
+#[test]
+fn a_name_with_control_characters_is_refused() {
+    let out = tumble(&["run", "--set", "name=two\nlines"]);
+    assert_eq!(
+        stderr(&out),
+        "tumble: name = \"two\\nlines\": must be one line of printable text (no control \
+         characters)\n"
+    );
+    assert_eq!(out.status.code(), Some(2));
+    assert!(out.stdout.is_empty());
+    let dir = tempfile::tempdir().unwrap();
+    let preset = dir.path().join("escape.toml");
+    fs::write(&preset, "name = \"red\\u001b[31m\"\n").unwrap();
+    let out = tumble(&[
+        "sweep",
+        preset.to_str().unwrap(),
+        "--param",
+        "rocket.mass_kg",
+        "--values",
+        "1",
+    ]);
+    assert_one_line(
+        &out,
+        2,
+        &["name = \"red\\u{1b}[31m\"", "no control characters"],
+    );
+    assert!(!stderr(&out).contains('\u{1b}') && out.stdout.is_empty());
+}
+
 #[test]
 fn a_preset_with_a_nul_or_a_huge_line_gives_a_short_line() {
     let dir = tempfile::tempdir().unwrap();

@@ -13,6 +13,7 @@ pub fn check_joint(inputs: &Inputs) -> Result<(), InputError> {
         check_profile(rows)?;
     }
     check_model_takes(inputs)?;
+    check_name(&inputs.name)?;
     if inputs.aero.model == AeroKind::Table && inputs.aero.table_data.is_none() {
         return Err(InputError::OutOfRange {
             key: "aero.table".into(),
@@ -23,6 +24,19 @@ pub fn check_joint(inputs: &Inputs) -> Result<(), InputError> {
         });
     }
     Ok(())
+}
+
+/// The name titles tables and figures: a control character in it would break a table's
+/// line, move a terminal's cursor or make an SVG figure unreadable XML.
+fn check_name(name: &str) -> Result<(), InputError> {
+    if !name.chars().any(char::is_control) {
+        return Ok(());
+    }
+    Err(InputError::OutOfRange {
+        key: "name".into(),
+        value: format!("\"{}\"", crate::report::quote(name)),
+        rule: "must be one line of printable text (no control characters)".into(),
+    })
 }
 
 /// A wind profile's rules: finite numbers, altitudes ≥ 0 and rising strictly.
