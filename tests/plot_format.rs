@@ -158,3 +158,24 @@ fn a_reader_that_stops_early_is_not_an_error() {
     assert!(out.status.success(), "{}", stderr(&out));
     assert!(out.stderr.is_empty(), "{}", stderr(&out));
 }
+
+/// The runtime puts `/dev/null` on a closed stdout, where a figure would vanish unseen.
+#[test]
+fn a_figure_for_a_closed_stdout_is_a_failure_with_a_line() {
+    for command in ["run", "mc"] {
+        let out = std::process::Command::new("sh")
+            .args([
+                "-c",
+                "exec \"$0\" \"$1\" --plot /dev/stdout --plot-format svg >&-",
+                env!("CARGO_BIN_EXE_tumble"),
+                command,
+            ])
+            .output()
+            .unwrap();
+        let err = one_line_error(&out, 1, command);
+        assert_eq!(
+            err,
+            "tumble: cannot write standard output: it is closed, so the output was lost\n"
+        );
+    }
+}

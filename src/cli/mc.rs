@@ -154,10 +154,7 @@ pub fn finish(done: &super::mc_exec::Done, output: &Output) -> Result<(), CliErr
         McFormat::Table => super::mc_table::table(&done.summary, &done.accumulator),
     };
     let plot = super::plot::Target::of(output.plot.as_deref(), output.plot_format)?;
-    if !plot
-        .as_ref()
-        .is_some_and(|t| super::output::figure_takes_stdout(&t.path))
-    {
+    if !super::output::leaves_stdout_to_the_figure(output.plot.as_deref())? {
         emit(&text, None, false)?;
     }
     if let Some(target) = &plot {

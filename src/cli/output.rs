@@ -43,7 +43,7 @@ impl Outputs<'_> {
     /// Prints `text` to stdout, or writes it to `--out` whole; leaves it out when the figure
     /// takes stdout and there is no `--out`.
     pub fn emit(&self, text: &str) -> Result<(), CliError> {
-        if self.out.is_none() && self.plot.is_some_and(figure_takes_stdout) {
+        if self.out.is_none() && leaves_stdout_to_the_figure(self.plot)? {
             return Ok(());
         }
         emit(text, self.out, self.force)
@@ -63,10 +63,22 @@ pub fn emit_bytes(bytes: &[u8], path: &Path, force: bool) -> Result<(), CliError
     report::write_atomically(path, bytes, force).map_err(CliError::File)
 }
 
+/// Whether stdout is left to the figure ([`figure_takes_stdout`]); an error when that stdout
+/// is closed, where the figure would go to the `/dev/null` Rust's runtime puts there.
+pub fn leaves_stdout_to_the_figure(plot: Option<&Path>) -> Result<bool, CliError> {
+    if !plot.is_some_and(figure_takes_stdout) {
+        return Ok(false);
+    }
+    if !stdout_is_open() {
+        return Err(closed_stdout());
+    }
+    Ok(true)
+}
+
 /// Whether `--plot path` is stdout itself (`/dev/stdout`, `/dev/fd/1`, the file stdout is
 /// redirected to) while stdout is not a terminal: the figure is then all that goes there, since
 /// a table around it would spoil the SVG or PNG a pipe reads. On a terminal both are shown.
-pub fn figure_takes_stdout(path: &Path) -> bool {
+fn figure_takes_stdout(path: &Path) -> bool {
     use std::io::IsTerminal;
     use std::os::fd::AsFd;
     use std::os::unix::fs::MetadataExt;
@@ -92,7 +104,7 @@ fn print(text: &str) -> Result<(), CliError> {
     };
     // Rust's stdout drops writes to a closed descriptor silently; the output would be lost.
     if !stdout_is_open() {
-        return Err(failed("it is closed, so the output was lost".into()));
+        return Err(closed_stdout());
     }
     let mut stdout = std::io::stdout().lock();
     match stdout
@@ -103,6 +115,13 @@ fn print(text: &str) -> Result<(), CliError> {
         Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(failed(e.to_string())),
         _ => Ok(()),
     }
+}
+
+fn closed_stdout() -> CliError {
+    CliError::File(WriteError::Io {
+        path: "standard output".into(),
+        reason: "it is closed, so the output was lost".into(),
+    })
 }
 
 /// Whether stdout leads somewhere. Rust's runtime opens `/dev/null` read-write on a descriptor
