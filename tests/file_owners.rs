@@ -28,6 +28,10 @@ fn main() -> ExitCode {
             a_folder_that_takes_no_new_file_is_refused_before_the_work,
         ),
         needs_an_unprivileged_user(
+            "a_file_this_user_may_not_write_is_kept_unless_forced",
+            a_file_this_user_may_not_write_is_kept_unless_forced,
+        ),
+        needs_an_unprivileged_user(
             "dev_full_fails_with_its_reason_for_an_unprivileged_user",
             dev_full_fails_with_its_reason_for_an_unprivileged_user,
         ),
@@ -188,5 +192,32 @@ fn dev_full_fails_with_its_reason_for_an_unprivileged_user() {
             "tumble: cannot write /dev/full: No space left on device\n",
             "{args:?}"
         );
+    }
+}
+
+/// A file with a write bit that is not this user's: root's 0600 file seen by nobody, or, for
+/// a user who is not root, its own file writable by its group alone. The folder lets anyone
+/// rename over it; a `>` would be refused, and so is `--out` unless `--force`.
+fn a_file_this_user_may_not_write_is_kept_unless_forced() {
+    let dir = open_folder();
+    fs::set_permissions(dir.path(), fs::Permissions::from_mode(0o777)).unwrap();
+    let path = dir.path().join("theirs.json");
+    fs::write(&path, "old").unwrap();
+    let mode = if is_root() { 0o600 } else { 0o060 };
+    fs::set_permissions(&path, fs::Permissions::from_mode(mode)).unwrap();
+    let out = tumble_unprivileged(&["run", "--out", "theirs.json"], dir.path());
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert_eq!(
+        stderr(&out),
+        "tumble: cannot write theirs.json: this user may not write the file, so it was kept \
+         (--force replaces it)\n"
+    );
+    let out = tumble_unprivileged(&["run", "--out", "theirs.json", "--force"], dir.path());
+    assert!(out.status.success(), "{}", stderr(&out));
+    let m = fs::metadata(&path).unwrap();
+    assert_eq!(m.mode() & 0o7777, mode);
+    // Root reads it back whatever its mode; a user of mode 060 only through its group.
+    if is_root() {
+        assert!(fs::read_to_string(&path).unwrap().starts_with("preset"));
     }
 }

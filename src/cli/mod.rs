@@ -172,7 +172,8 @@ pub fn dispatch(command: Headless) -> Result<(), CliError> {
 
 fn force_hint(e: &tumble_core::report::WriteError) -> &'static str {
     match e {
-        tumble_core::report::WriteError::ReadOnly { .. } => " (--force replaces it)",
+        tumble_core::report::WriteError::ReadOnly { .. }
+        | tumble_core::report::WriteError::NotWritable { .. } => " (--force replaces it)",
         _ => "",
     }
 }

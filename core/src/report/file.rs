@@ -18,6 +18,9 @@ use std::sync::Mutex;
 pub enum WriteError {
     #[error("{path}: the file is read-only, so it was kept")]
     ReadOnly { path: String },
+    /// Writable by someone, not by this user (another's 0600 file in a shared folder).
+    #[error("{path}: this user may not write the file, so it was kept")]
+    NotWritable { path: String },
     #[error("{path}: the folder {folder} does not exist")]
     NoFolder { path: String, folder: String },
     #[error("{path}: {what}, not a file")]
@@ -63,7 +66,8 @@ struct Old {
 }
 
 /// Checks everything [`write_atomically`] would, short of writing: the folder exists and takes
-/// new files, the path is not a folder, and a read-only file is only replaced with `force`.
+/// new files, the path is not a folder, and a read-only file, or one this user may not write,
+/// is only replaced with `force`.
 pub fn check(path: &Path, force: bool) -> Result<(), WriteError> {
     prepare(path, force).map(drop)
 }
@@ -267,6 +271,11 @@ fn prepare(path: &Path, force: bool) -> Result<Target, WriteError> {
         Ok(m) if m.permissions().readonly() && !force => {
             return Err(WriteError::ReadOnly { path: shown() });
         }
+        // The folder's permission alone decides a rename: without this, a user could replace
+        // a file it may not even open, where `>` would be refused.
+        Ok(_) if !force && may_not_write(&target) => {
+            return Err(WriteError::NotWritable { path: shown() });
+        }
         Ok(m) => Some(m),
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
             if !folder.is_dir() {
@@ -340,6 +349,14 @@ fn temporary(
             .unwrap_or_else(|| Permissions::from_mode(0o666)),
     );
     builder.tempfile_in(folder)
+}
+
+/// Whether opening the regular file `path` for writing (not truncating it) is denied.
+fn may_not_write(path: &Path) -> bool {
+    fs::OpenOptions::new()
+        .write(true)
+        .open(path)
+        .is_err_and(|e| e.kind() == std::io::ErrorKind::PermissionDenied)
 }
 
 fn is_device_or_fifo(m: &fs::Metadata) -> bool {
