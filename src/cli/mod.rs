@@ -55,9 +55,9 @@ pub enum Headless {
     /// Run one preset and print its fall-mode summary or time series.
     Run(run::RunArgs),
     /// Sweep one input over a list or a range of values.
-    Sweep(sweep::SweepArgs),
+    Sweep(Box<sweep::SweepArgs>),
     /// Map the fall mode over a grid of two inputs.
-    Map(map::MapArgs),
+    Map(Box<map::MapArgs>),
     /// Disperse inputs around a preset (Monte Carlo) and summarise the impact footprint.
     Mc(Box<mc::McArgs>),
     /// List the embedded presets.
@@ -160,8 +160,8 @@ impl CliError {
 pub fn dispatch(command: Headless) -> Result<(), CliError> {
     match command {
         Headless::Run(a) => run::run(a),
-        Headless::Sweep(a) => sweep::run(a),
-        Headless::Map(a) => map::run(a),
+        Headless::Sweep(a) => sweep::run(*a),
+        Headless::Map(a) => map::run(*a),
         Headless::Mc(a) => mc::run(*a),
         Headless::Presets => presets::list(),
         Headless::Atmosphere(a) => atmosphere::print(a),
