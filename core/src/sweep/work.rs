@@ -2,9 +2,9 @@
 //! range cannot start tens of hours of runs.
 //!
 //! A formula from the inputs alone ([`expected_steps`]) knows the output grid and the initial
-//! spin but not the physics: a light body that starts spinning faster deep in the atmosphere
-//! takes five times its steps (light-debris-65km: 630 foreseen, 3065 taken), a heavy one that
-//! lands early a tenth (ariane5-frm-planar). So a few runs of each formulation are probed,
+//! spin but not the motion: light-debris-65km takes five times what it foresees (633 steps
+//! foreseen, 3065 taken), ariane5-frm-planar, which lands after 40 s of its 200, an eighth
+//! (411, 54). So a few runs of each formulation are probed,
 //! each stopped after [`PROBE_STEPS`], and their steps against the formula's scale the
 //! formula for every run of that formulation.
 
