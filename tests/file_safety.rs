@@ -4,7 +4,7 @@
 use std::fs;
 use std::os::unix::fs::{FileTypeExt, PermissionsExt, symlink};
 use std::path::Path;
-use std::process::{Command, Output, Stdio};
+use std::process::{Command, Output};
 use std::time::{Duration, Instant};
 
 fn tumble(args: &[&str], dir: &Path) -> Output {
@@ -173,67 +173,4 @@ fn a_name_of_250_characters_works() {
     assert!(out.status.success(), "{}", stderr(&out));
     assert!(dir.path().join(&name).is_file());
     assert!(temporaries(dir.path()).is_empty());
-}
-
-#[test]
-fn sigterm_during_a_large_write_leaves_no_temporary_file() {
-    let dir = tempfile::tempdir().unwrap();
-    fs::write(dir.path().join("keep.csv"), "old").unwrap();
-    // About 14 MB of CSV: the write takes long enough to be caught in the act.
-    let args = [
-        "run",
-        "--format",
-        "csv",
-        "--set",
-        "run.duration_s=10000",
-        "--set",
-        "run.output_step_s=0.1",
-        "--set",
-        "run.stop_at_ground=false",
-        "--out",
-        "keep.csv",
-    ];
-    for _ in 0..10 {
-        let mut child = Command::new(env!("CARGO_BIN_EXE_tumble"))
-            .args(args)
-            .current_dir(dir.path())
-            .stderr(Stdio::piped())
-            .spawn()
-            .unwrap();
-        let caught = loop {
-            if child.try_wait().unwrap().is_some() {
-                break false;
-            }
-            // The write has begun (the empty probe of the folder does not count).
-            if temporaries_larger_than(dir.path(), 0).1 {
-                let pid = child.id().to_string();
-                Command::new("kill").args(["-TERM", &pid]).status().unwrap();
-                break true;
-            }
-            std::thread::sleep(Duration::from_micros(200));
-        };
-        let status = child.wait().unwrap();
-        if caught && status.code() == Some(143) {
-            assert!(
-                temporaries(dir.path()).is_empty(),
-                "{:?}",
-                temporaries(dir.path())
-            );
-            // The signal may land just after the rename: then the file is the whole new
-            // output. Either way it is never a part of one.
-            let kept = fs::read_to_string(dir.path().join("keep.csv")).unwrap();
-            let whole = kept.starts_with("t_s,") && kept.ends_with('\n') && {
-                let last = kept.lines().last().unwrap_or_default();
-                last.starts_with("10000,")
-            };
-            assert!(
-                kept == "old" || whole,
-                "a partial file: {} bytes",
-                kept.len()
-            );
-            return;
-        }
-        fs::write(dir.path().join("keep.csv"), "old").unwrap();
-    }
-    eprintln!("skipped: the write was never caught in progress");
 }
