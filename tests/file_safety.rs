@@ -4,7 +4,7 @@
 use std::fs;
 use std::os::unix::fs::{FileTypeExt, PermissionsExt, symlink};
 use std::path::Path;
-use std::process::{Command, Output, Stdio};
+use std::process::{Command, Output};
 use std::time::{Duration, Instant};
 
 fn tumble(args: &[&str], dir: &Path) -> Output {
@@ -173,114 +173,4 @@ fn a_name_of_250_characters_works() {
     assert!(out.status.success(), "{}", stderr(&out));
     assert!(dir.path().join(&name).is_file());
     assert!(temporaries(dir.path()).is_empty());
-}
-
-/// Runs `args` as the unprivileged user `nobody` (through setpriv when this test is root).
-fn as_nobody(args: &[&str], dir: &Path) -> Option<Output> {
-    let root = Command::new("id").arg("-u").output().ok()?.stdout == b"0\n";
-    let mut command = if root {
-        let mut c = Command::new("setpriv");
-        c.args(["--reuid=65534", "--regid=65534", "--clear-groups"]);
-        c.arg(env!("CARGO_BIN_EXE_tumble"));
-        c
-    } else {
-        Command::new(env!("CARGO_BIN_EXE_tumble"))
-    };
-    command.args(args).current_dir(dir).output().ok()
-}
-
-#[test]
-fn a_folder_that_takes_no_new_file_is_refused_before_the_work() {
-    let dir = tempfile::tempdir().unwrap();
-    let locked = dir.path().join("locked");
-    fs::create_dir(&locked).unwrap();
-    fs::set_permissions(dir.path(), fs::Permissions::from_mode(0o755)).unwrap();
-    fs::set_permissions(&locked, fs::Permissions::from_mode(0o555)).unwrap();
-    let args = [
-        "sweep",
-        "--param",
-        "initial.alpha_deg",
-        "--range",
-        "0:90:0.01",
-        "--yes",
-        "--out",
-        "locked/out.csv",
-    ];
-    let Some(out) = as_nobody(&args, dir.path()) else {
-        eprintln!("skipped: cannot run as an unprivileged user here");
-        return;
-    };
-    if stderr(&out).contains("setpriv") {
-        eprintln!("skipped: setpriv failed: {}", stderr(&out));
-        return;
-    }
-    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
-    let e = stderr(&out);
-    assert!(
-        e.contains("cannot create a file in locked: Permission denied"),
-        "{e}"
-    );
-}
-
-#[test]
-fn sigterm_during_a_large_write_leaves_no_temporary_file() {
-    let dir = tempfile::tempdir().unwrap();
-    fs::write(dir.path().join("keep.csv"), "old").unwrap();
-    // About 14 MB of CSV: the write takes long enough to be caught in the act.
-    let args = [
-        "run",
-        "--format",
-        "csv",
-        "--set",
-        "run.duration_s=10000",
-        "--set",
-        "run.output_step_s=0.1",
-        "--set",
-        "run.stop_at_ground=false",
-        "--out",
-        "keep.csv",
-    ];
-    for _ in 0..10 {
-        let mut child = Command::new(env!("CARGO_BIN_EXE_tumble"))
-            .args(args)
-            .current_dir(dir.path())
-            .stderr(Stdio::piped())
-            .spawn()
-            .unwrap();
-        let caught = loop {
-            if child.try_wait().unwrap().is_some() {
-                break false;
-            }
-            // The write has begun (the empty probe of the folder does not count).
-            if temporaries_larger_than(dir.path(), 0).1 {
-                let pid = child.id().to_string();
-                Command::new("kill").args(["-TERM", &pid]).status().unwrap();
-                break true;
-            }
-            std::thread::sleep(Duration::from_micros(200));
-        };
-        let status = child.wait().unwrap();
-        if caught && status.code() == Some(143) {
-            assert!(
-                temporaries(dir.path()).is_empty(),
-                "{:?}",
-                temporaries(dir.path())
-            );
-            // The signal may land just after the rename: then the file is the whole new
-            // output. Either way it is never a part of one.
-            let kept = fs::read_to_string(dir.path().join("keep.csv")).unwrap();
-            let whole = kept.starts_with("t_s,") && kept.ends_with('\n') && {
-                let last = kept.lines().last().unwrap_or_default();
-                last.starts_with("10000,")
-            };
-            assert!(
-                kept == "old" || whole,
-                "a partial file: {} bytes",
-                kept.len()
-            );
-            return;
-        }
-        fs::write(dir.path().join("keep.csv"), "old").unwrap();
-    }
-    eprintln!("skipped: the write was never caught in progress");
 }

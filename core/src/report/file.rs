@@ -5,7 +5,7 @@
 //! hard links is rewritten in place from the complete temporary copy instead, so the links
 //! stay one file. A symlink is followed to the file it names. A
 //! character device or a FIFO (`/dev/null`, `/dev/stdout`, a pipe) is written directly, never
-//! replaced.
+//! replaced; a reader that closes such a pipe early is not an error.
 
 use std::fs::{self, File, Permissions};
 use std::io::Write;
@@ -18,6 +18,9 @@ use std::sync::Mutex;
 pub enum WriteError {
     #[error("{path}: the file is read-only, so it was kept")]
     ReadOnly { path: String },
+    /// Writable by someone, not by this user (another's 0600 file in a shared folder).
+    #[error("{path}: this user may not write the file, so it was kept")]
+    NotWritable { path: String },
     #[error("{path}: the folder {folder} does not exist")]
     NoFolder { path: String, folder: String },
     #[error("{path}: {what}, not a file")]
@@ -63,7 +66,8 @@ struct Old {
 }
 
 /// Checks everything [`write_atomically`] would, short of writing: the folder exists and takes
-/// new files, the path is not a folder, and a read-only file is only replaced with `force`.
+/// new files, the path is not a folder, and a read-only file, or one this user may not write,
+/// is only replaced with `force`.
 pub fn check(path: &Path, force: bool) -> Result<(), WriteError> {
     prepare(path, force).map(drop)
 }
@@ -85,9 +89,14 @@ pub fn write_atomically(
                 .write(true)
                 .open(device)
                 .map_err(io)?;
-            file.write_all(contents.as_ref())
+            match file
+                .write_all(contents.as_ref())
                 .and_then(|()| file.flush())
-                .map_err(io)
+            {
+                // A reader that closes its pipe early (`| head`) chose to read no more.
+                Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+                other => other.map_err(io),
+            }
         }
         Target::Replace {
             path: target,
@@ -230,6 +239,13 @@ pub fn remove_unfinished() {
 
 fn prepare(path: &Path, force: bool) -> Result<Target, WriteError> {
     let shown = || path.display().to_string();
+    // Through the kernel's own links first: `/dev/stdout` on a pipe ends in
+    // `/proc/self/fd/1 -> pipe:[…]`, a name no folder holds, which only opening it resolves.
+    if let Ok(m) = fs::metadata(path)
+        && is_device_or_fifo(&m)
+    {
+        return Ok(Target::Direct(path.to_path_buf()));
+    }
     let target = follow_links(path).map_err(|e| WriteError::Io {
         path: shown(),
         reason: plain(&e),
@@ -254,6 +270,11 @@ fn prepare(path: &Path, force: bool) -> Result<Target, WriteError> {
         }
         Ok(m) if m.permissions().readonly() && !force => {
             return Err(WriteError::ReadOnly { path: shown() });
+        }
+        // The folder's permission alone decides a rename: without this, a user could replace
+        // a file it may not even open, where `>` would be refused.
+        Ok(_) if !force && may_not_write(&target) => {
+            return Err(WriteError::NotWritable { path: shown() });
         }
         Ok(m) => Some(m),
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
@@ -328,6 +349,14 @@ fn temporary(
             .unwrap_or_else(|| Permissions::from_mode(0o666)),
     );
     builder.tempfile_in(folder)
+}
+
+/// Whether opening the regular file `path` for writing (not truncating it) is denied.
+fn may_not_write(path: &Path) -> bool {
+    fs::OpenOptions::new()
+        .write(true)
+        .open(path)
+        .is_err_and(|e| e.kind() == std::io::ErrorKind::PermissionDenied)
 }
 
 fn is_device_or_fifo(m: &fs::Metadata) -> bool {

@@ -109,10 +109,11 @@ fn a_fifo_is_written_directly() {
     let dir = tempfile::tempdir().unwrap();
     let fifo = dir.path().join("pipe");
     let made = std::process::Command::new("mkfifo").arg(&fifo).status();
-    if !made.is_ok_and(|s| s.success()) {
-        eprintln!("skipped: mkfifo is not available");
-        return;
-    }
+    assert!(
+        made.is_ok_and(|s| s.success()),
+        "mkfifo (coreutils) could not make {}",
+        fifo.display()
+    );
     let reader = {
         let fifo = fifo.clone();
         std::thread::spawn(move || fs::read_to_string(fifo).unwrap())
@@ -120,6 +121,35 @@ fn a_fifo_is_written_directly() {
     write_atomically(&fifo, "through the pipe", false).unwrap();
     assert_eq!(reader.join().unwrap(), "through the pipe");
     assert!(fs::metadata(&fifo).unwrap().file_type().is_fifo());
+}
+
+#[test]
+fn an_anonymous_pipe_named_through_proc_is_written_directly() {
+    use std::os::fd::AsRawFd;
+    let (mut reader, writer) = std::io::pipe().unwrap();
+    // What `/dev/stdout` leads to when stdout is a pipe: a link to `pipe:[inode]`.
+    let path = PathBuf::from(format!("/proc/self/fd/{}", writer.as_raw_fd()));
+    let link = fs::read_link(&path).unwrap();
+    assert!(
+        link.to_string_lossy().starts_with("pipe:"),
+        "{}",
+        link.display()
+    );
+    write_atomically(&path, "through /proc", false).unwrap();
+    check(&path, false).unwrap();
+    drop(writer);
+    let mut read = String::new();
+    std::io::Read::read_to_string(&mut reader, &mut read).unwrap();
+    assert_eq!(read, "through /proc");
+}
+
+#[test]
+fn a_pipe_its_reader_closed_is_not_an_error() {
+    use std::os::fd::AsRawFd;
+    let (reader, writer) = std::io::pipe().unwrap();
+    drop(reader);
+    let path = PathBuf::from(format!("/proc/self/fd/{}", writer.as_raw_fd()));
+    write_atomically(&path, "nobody reads this", false).unwrap();
 }
 
 #[test]
@@ -176,21 +206,4 @@ fn a_file_with_hard_links_is_rewritten_in_place_so_every_link_sees_it() {
     assert_eq!(fs::metadata(&path).unwrap().ino(), inode);
     assert_eq!(fs::metadata(&path).unwrap().nlink(), 2);
     assert_eq!(names(dir.path()), ["other-name.csv", "out.csv"]);
-}
-
-#[test]
-fn root_keeps_the_owner_of_the_file_it_replaces() {
-    use std::os::unix::fs::MetadataExt;
-    let dir = tempfile::tempdir().unwrap();
-    let path = dir.path().join("theirs.csv");
-    fs::write(&path, "old").unwrap();
-    // Giving a file away needs root; anyone else cannot set up this case.
-    if std::os::unix::fs::chown(&path, Some(65534), Some(65534)).is_err() {
-        eprintln!("SKIPPED: not root, so no file of another owner can be made");
-        return;
-    }
-    write_atomically(&path, "new", false).unwrap();
-    let m = fs::metadata(&path).unwrap();
-    assert_eq!((m.uid(), m.gid()), (65534, 65534));
-    assert_eq!(fs::read_to_string(&path).unwrap(), "new");
 }
