@@ -1,6 +1,7 @@
 //! The columns of a sweep table, as the source's tables give them: the fall mode and its
 //! metrics, formatted for people. `tumble sweep` aligns them; the sensitivity example writes
-//! them as markdown.
+//! them as markdown. Rates are in degrees, as the inputs and the explorer give them; the
+//! JSON and CSV outputs keep the radians their keys name.
 
 use crate::sim::summary::{Impact, Summary};
 
@@ -8,8 +9,8 @@ pub const HEADERS: [&str; 9] = [
     "mode",
     "T (s)",
     "centre ± amp (deg)",
-    "α̇ range (rad/s)",
-    "max |α̈| (rad/s²)",
+    "α̇ range (deg/s)",
+    "max |α̈| (deg/s²)",
     "γ range (deg)",
     "impact t (s)",
     "impact X (m)",
@@ -49,7 +50,11 @@ pub fn cells(s: &Summary) -> [String; 9] {
         (NONE.into(), NONE.into())
     };
     let rate = match (m.alpha_rate_min_rad_s, m.alpha_rate_max_rad_s) {
-        (Some(lo), Some(hi)) => format!("{} … {}", fixed(lo, 3), fixed(hi, 3)),
+        (Some(lo), Some(hi)) => format!(
+            "{} … {}",
+            fixed(lo.to_degrees(), 2),
+            fixed(hi.to_degrees(), 2)
+        ),
         _ => NONE.into(),
     };
     let impact = |f: fn(&Impact) -> f64, digits: usize| opt(s.impact.as_ref().map(f), digits);
@@ -58,7 +63,7 @@ pub fn cells(s: &Summary) -> [String; 9] {
         period,
         centre,
         rate,
-        format!("{:.4}", s.alpha_acc_max_rad_s2),
+        format!("{:.3}", s.alpha_acc_max_rad_s2.to_degrees()),
         format!(
             "{} … {}",
             fixed(s.gamma_min_deg, 1),
@@ -68,4 +73,34 @@ pub fn cells(s: &Summary) -> [String; 9] {
         impact(|i| i.x_m, 0),
         impact(|i| i.speed_m_s, 1),
     ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::report::summary_table;
+    use std::f64::consts::PI;
+
+    #[test]
+    fn tables_give_rates_in_degrees_as_the_inputs_do() {
+        let inputs = crate::preset::load("ariane5-om").unwrap();
+        let s = crate::run(&inputs, &Default::default()).unwrap().summary;
+        let (lo, hi) = (
+            s.mode.alpha_rate_min_rad_s.unwrap(),
+            s.mode.alpha_rate_max_rad_s.unwrap(),
+        );
+        let row = cells(&s);
+        let rate = format!("{:.2} … {:.2}", lo * 180.0 / PI, hi * 180.0 / PI);
+        let acc = format!("{:.3}", s.alpha_acc_max_rad_s2 * 180.0 / PI);
+        assert_eq!(
+            (row[3].as_str(), row[4].as_str()),
+            (rate.as_str(), acc.as_str())
+        );
+        assert_eq!(HEADERS[3], "α̇ range (deg/s)");
+        assert_eq!(HEADERS[4], "max |α̈| (deg/s²)");
+        let table = summary_table(&inputs, &s);
+        assert!(table.contains(&format!("{rate} deg/s\n")), "{table}");
+        assert!(table.contains(&format!("{acc} deg/s²\n")), "{table}");
+        assert!(!table.contains("rad"), "{table}");
+    }
 }

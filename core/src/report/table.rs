@@ -24,15 +24,20 @@ pub fn summary_table(inputs: &Inputs, s: &Summary) -> String {
             format!("{} ± {} deg", opt(m.centre_deg, 1), opt(m.amplitude_deg, 1)),
         ));
     }
+    // In degrees, as the inputs give α̇₀; the JSON keeps the radians its keys name.
+    let deg = |v: Option<f64>| v.map(f64::to_degrees);
     rows.push((
         "α̇ range",
         format!(
-            "{} … {} rad/s",
-            opt(m.alpha_rate_min_rad_s, 3),
-            opt(m.alpha_rate_max_rad_s, 3)
+            "{} … {} deg/s",
+            opt(deg(m.alpha_rate_min_rad_s), 2),
+            opt(deg(m.alpha_rate_max_rad_s), 2)
         ),
     ));
-    rows.push(("max |α̈|", format!("{:.4} rad/s²", s.alpha_acc_max_rad_s2)));
+    rows.push((
+        "max |α̈|",
+        format!("{:.3} deg/s²", s.alpha_acc_max_rad_s2.to_degrees()),
+    ));
     rows.push((
         "γ range",
         format!("{:.1} … {:.1} deg", s.gamma_min_deg, s.gamma_max_deg),

@@ -71,7 +71,7 @@ fn row_cells(view: &SweepView, row: usize, look: Look) -> [String; 9] {
         Some(Ok(run)) => {
             out = cells::cells(&run.summary);
             let (m, s) = (&run.summary.mode, &run.summary);
-            // α̇ and α̈ in degrees, as everywhere else on screen.
+            // α̇ and α̈ with the explorer's four significant digits.
             out[3] = match (m.alpha_rate_min_rad_s, m.alpha_rate_max_rad_s) {
                 (Some(lo), Some(hi)) => range(lo.to_degrees(), hi.to_degrees(), " … "),
                 _ => out[3].clone(),
@@ -102,9 +102,7 @@ fn table(frame: &mut Frame, area: Rect, app: &App, view: &SweepView, look: Look)
     let cells: Vec<[String; 9]> = (0..view.values.len())
         .map(|r| row_cells(view, r, look))
         .collect();
-    let mut headers = cells::HEADERS.map(|h| header(h, look));
-    headers[3] = header("α̇ range (deg/s)", look);
-    headers[4] = header("max |α̈| (deg/s²)", look);
+    let headers = cells::HEADERS.map(|h| header(h, look));
     let value_header = value_header(view, look);
     let column_width = |c: usize| {
         let cells = cells.iter().map(|row| width(&row[c]));
