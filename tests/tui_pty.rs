@@ -156,8 +156,11 @@ fn the_explorer_solves_overlays_edits_sweeps_and_quits_cleanly() {
     tmux.keys(&["Enter", "C-u", "oops", "Enter"]);
     tmux.wait_for("not a number");
 
-    // w sweeps α₀ over 80…90° in the background; the row of 81° becomes the value.
+    // w offers α₀ over 80…90°, swept in the background on Enter; the row of 81° becomes
+    // the value.
     tmux.keys(&["w"]);
+    tmux.wait_for("80:90:1");
+    tmux.keys(&["Enter"]);
     tmux.wait_for("Sweep of initial.alpha_deg · 80 … 90 deg");
     tmux.keys(&["Up", "Up", "Up", "Up", "Enter"]);
     tmux.wait_for("initial.alpha_deg = 81 from the sweep");

@@ -72,7 +72,7 @@ pub enum Mode {
         selected: usize,
     },
     SaveAs(LineEdit),
-    /// `W`: the values to sweep the selected field over, typed as a list or a range.
+    /// `w`: the values to sweep the selected field over, typed as a list or a range.
     SweepValues(LineEdit),
     ExportAs(LineEdit),
     /// Waiting for y/n before replacing an existing file.

@@ -36,7 +36,7 @@ pub fn handle(app: &mut App, key: KeyEvent) {
         Mode::Presets { items, selected } => presets(app, key, items, selected),
         Mode::SaveAs(line) => prompt(app, key, line, Mode::SaveAs, save),
         Mode::ExportAs(line) => prompt(app, key, line, Mode::ExportAs, export),
-        Mode::SweepValues(line) => prompt(app, key, line, Mode::SweepValues, sweep::start_typed),
+        Mode::SweepValues(line) => sweep_values(app, key, line),
         Mode::Overwrite { path, contents } => match key.code {
             KeyCode::Char('y' | 'Y') => write(app, &path, &contents),
             KeyCode::Char('n' | 'N') | KeyCode::Esc => {
@@ -72,8 +72,7 @@ fn normal(app: &mut App, key: KeyEvent) {
         KeyCode::PageDown => app.nudge(-1, BIG_NUDGE),
         KeyCode::Char('u') => app.undo(),
         KeyCode::Char('o') => app.toggle_pin(),
-        KeyCode::Char('w') => sweep::start(app),
-        KeyCode::Char('W') => sweep::ask(app),
+        KeyCode::Char('w') => sweep::ask(app),
         KeyCode::Char('r') if !app.has_root() => no_root(app, "r"),
         KeyCode::Char('b') if !app.has_root() && app.overlay != Overlay::Roots => no_root(app, "b"),
         KeyCode::Char('r') => app.cycle("run.root"),
@@ -107,7 +106,7 @@ fn normal(app: &mut App, key: KeyEvent) {
 }
 
 /// The sweep view covers the panes, so it takes the keys: pick a row, set its value, undo,
-/// sweep again around the value, close. An undo that changes what the table describes
+/// sweep again, close. An undo that changes what the table describes
 /// closes it.
 fn sweep_view(app: &mut App, code: KeyCode) {
     match code {
@@ -118,13 +117,10 @@ fn sweep_view(app: &mut App, code: KeyCode) {
         KeyCode::Enter => sweep::pick(app),
         KeyCode::Esc => sweep::close(app),
         KeyCode::Char('u') => app.undo(),
-        KeyCode::Char('w') => sweep::start(app),
-        KeyCode::Char('W') => sweep::ask(app),
+        KeyCode::Char('w') => sweep::ask(app),
         KeyCode::Char('q') => app.quit = true,
         KeyCode::Char('?') => app.mode = Mode::Help,
-        _ => app.say(
-            "in the sweep: ↑↓ pick · Enter sets the value · w sweeps again · W types values · Esc closes",
-        ),
+        _ => app.say("in the sweep: ↑↓ pick · Enter sets the value · w sweeps again · Esc closes"),
     }
 }
 
@@ -224,6 +220,23 @@ fn prompt(
         _ => {
             line.handle(key);
             app.mode = again(line);
+        }
+    }
+}
+
+/// The `w` prompt: Enter sweeps; refused values leave the prompt open with the text as typed,
+/// under the message that says what is wrong with it.
+fn sweep_values(app: &mut App, key: KeyEvent, mut line: LineEdit) {
+    match key.code {
+        KeyCode::Esc => app.say("sweep cancelled"),
+        KeyCode::Enter => {
+            if !sweep::start_typed(app, &line.text()) {
+                app.mode = Mode::SweepValues(line);
+            }
+        }
+        _ => {
+            line.handle(key);
+            app.mode = Mode::SweepValues(line);
         }
     }
 }

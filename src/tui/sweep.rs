@@ -1,5 +1,6 @@
-//! `w`: the selected number swept over values around its own in the background, the table
-//! and curves of every value, and a row picked to become the field's value.
+//! `w`: the selected number swept in the background over typed values (by default values
+//! around its own), the table and curves of every value, and a row picked to become the
+//! field's value.
 
 use super::app::App;
 use super::sweeper::{SweepJob, Swept};
@@ -8,7 +9,7 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Duration;
 use tumble_core::model::Inputs;
-use tumble_core::preset::fields::{self, Field};
+use tumble_core::preset::fields::{self, Field, Kind, Step};
 use tumble_core::sim::Run;
 use tumble_core::sweep;
 
@@ -142,12 +143,12 @@ impl Sweeps {
 /// Most values a typed sweep may have: each is a row of the table and a curve.
 pub const MAX_TYPED: usize = 201;
 
-/// The field `w` and `W` would sweep, or why it cannot be swept.
-fn sweepable(app: &mut App, key: char) -> Option<&'static Field> {
+/// The field `w` would sweep, or why it cannot be swept.
+fn sweepable(app: &mut App) -> Option<&'static Field> {
     let field = app.selected_field();
     if sweep::numeric_field(field.key).is_err() {
         app.complain(format!(
-            "{}: not a number, so {key} cannot sweep it (pick a numeric field)",
+            "{}: not a number, so w cannot sweep it (pick a numeric field)",
             field.key
         ));
         return None;
@@ -155,51 +156,82 @@ fn sweepable(app: &mut App, key: char) -> Option<&'static Field> {
     Some(field)
 }
 
-/// `w`: sweeps the selected field around its value, replacing any sweep on screen.
-pub fn start(app: &mut App) {
-    let Some(field) = sweepable(app, 'w') else {
+/// The syntax the prompt takes, named in its refusals.
+const SYNTAX: &str = "type a list 80,82.5,85 or a range START:STOP:STEP";
+
+/// `w`: asks for the values to sweep the selected field over, the prompt filled in with
+/// [`VALUES`] values around its own (Enter runs those), in the syntax of `tumble sweep
+/// --values` and `--range`.
+pub fn ask(app: &mut App) {
+    let Some(field) = sweepable(app) else {
         return;
     };
     let Some(v) = app.value_of(field) else {
         return app.complain(format!("{}: type a value first (Enter)", field.key));
     };
-    let values = values_around(&app.inputs, field, v);
-    start_with(app, field, values);
+    let text = values_text(field, &values_around(&app.inputs, field, v));
+    app.mode = super::app::Mode::SweepValues(super::line_edit::LineEdit::new(&text));
+    app.say(format!("w sweeps {}: Enter runs these values", field.key));
 }
 
-/// `W`: asks for the values, as a list (`80, 82.5, 85`) or a range (`80:90:2`), the
-/// syntax of `tumble sweep --values` and `--range`.
-pub fn ask(app: &mut App) {
-    if let Some(field) = sweepable(app, 'W') {
-        app.mode = super::app::Mode::SweepValues(super::line_edit::LineEdit::new(""));
-        app.say(format!("values of {} to sweep", field.key));
-    }
-}
-
-/// Enter in the `W` prompt: sweeps over the typed values, or says what is wrong with them.
-pub fn start_typed(app: &mut App, text: &str) {
-    let Some(field) = sweepable(app, 'W') else {
-        return;
+/// `values` as the prompt shows them: the range that gives exactly these values when the
+/// field steps by adding, else the list.
+pub fn values_text(field: &Field, values: &[f64]) -> String {
+    let step = match field.kind {
+        Kind::Number {
+            step: Step::Add(d), ..
+        }
+        | Kind::OptionalNumber {
+            step: Step::Add(d), ..
+        } => Some(d),
+        _ => None,
     };
-    let values = match sweep::parse_values(text) {
+    if let (Some(step), [first, .., last]) = (step, values) {
+        let f = fields::format_number;
+        let range = format!("{}:{}:{}", f(*first), f(*last), f(step));
+        if sweep::parse_range(&range).is_ok_and(|v| v == values) {
+            return range;
+        }
+    }
+    let list: Vec<String> = values.iter().map(|&v| fields::format_number(v)).collect();
+    list.join(",")
+}
+
+/// Enter in the `w` prompt: sweeps over the typed values and returns true, or says what is
+/// wrong with them and returns false, so that the prompt stays open with the text.
+pub fn start_typed(app: &mut App, text: &str) -> bool {
+    let Some(field) = sweepable(app) else {
+        return false;
+    };
+    let values = match sweep::parse_values(text.trim()) {
         Ok(v) if v.len() > MAX_TYPED => {
-            return app.complain(format!(
+            app.complain(format!(
                 "{} values: the explorer shows at most {MAX_TYPED} (tumble sweep takes more)",
                 v.len()
             ));
+            return false;
         }
-        Ok(v) if v.is_empty() => return app.complain("no values to sweep"),
+        _ if text.trim().is_empty() => {
+            app.complain(format!("no values to sweep: {SYNTAX}"));
+            return false;
+        }
         Ok(v) => v,
-        Err(e) => return app.complain(e.to_string()),
+        Err(e) => {
+            app.complain(format!("{e}; {SYNTAX}"));
+            return false;
+        }
     };
-    start_with(app, field, values);
+    start_with(app, field, values)
 }
 
-fn start_with(app: &mut App, field: &'static Field, values: Vec<f64>) {
+fn start_with(app: &mut App, field: &'static Field, values: Vec<f64>) -> bool {
     let v = app.value_of(field);
     let cases = match sweep::cases(&app.inputs, field.key, &values, &[], &[]) {
         Ok(cases) => cases,
-        Err(e) => return app.complain(e.to_string()),
+        Err(e) => {
+            app.complain(e.to_string());
+            return false;
+        }
     };
     let sweeps = &mut app.sweep;
     sweeps.generation += 1;
@@ -225,6 +257,7 @@ fn start_with(app: &mut App, field: &'static Field, values: Vec<f64>) {
     });
     // The key bar then shows the sweep's keys.
     app.status = None;
+    true
 }
 
 pub fn move_selection(app: &mut App, delta: isize) {

@@ -1,11 +1,11 @@
 //! The sweep view (`w`): its screens, its values, picking a row, and dropping superseded work.
 
-use super::app::App;
+use super::app::{App, Mode};
 use super::keys::handle;
 use super::sweep::{VALUES, values_around};
 use super::sweeper::{Swept, sweep_job};
 use super::tests::{SOLVE_TIME, key, press, screen, select, solved};
-use crossterm::event::KeyCode;
+use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 use tumble_core::preset::fields;
 use tumble_core::sweep::with_value;
 
@@ -17,6 +17,14 @@ fn run_sweep(app: &mut App) -> Swept {
     swept
 }
 
+/// `w` and Enter: the sweep the prompt offers, around the value.
+fn sweep_around(app: &mut App) {
+    press(app, "w");
+    assert!(matches!(app.mode, Mode::SweepValues(_)), "{:?}", app.status);
+    handle(app, key(KeyCode::Enter));
+    assert!(app.sweep.view.is_some(), "{:?}", app.status);
+}
+
 fn finish_sweep(app: &mut App) {
     let swept = run_sweep(app);
     assert!(app.sweep.accept(swept));
@@ -26,7 +34,7 @@ fn finish_sweep(app: &mut App) {
 fn alpha_swept() -> App {
     let mut app = solved("ariane5-frm");
     select(&mut app, "initial.alpha_deg");
-    press(&mut app, "w");
+    sweep_around(&mut app);
     finish_sweep(&mut app);
     app
 }
@@ -69,7 +77,7 @@ fn screen_sweep_80x24() {
 fn screen_sweep_in_progress() {
     let mut app = solved("ariane5-frm");
     select(&mut app, "rocket.mass_kg");
-    press(&mut app, "w");
+    sweep_around(&mut app);
     let generation = app.sweep.view.as_ref().unwrap().generation;
     // The pool's runs, handed over one by one as they finish, out of order.
     let job = app.sweep.take_job().unwrap();
@@ -184,7 +192,7 @@ fn enter_sets_the_selected_value_and_u_takes_it_back() {
 fn picking_the_unset_inertia_makes_it_explicit_and_undo_unsets_it() {
     let mut app = solved("ariane5-frm");
     select(&mut app, "rocket.inertia_kg_m2");
-    press(&mut app, "w");
+    sweep_around(&mut app);
     finish_sweep(&mut app);
     handle(&mut app, key(KeyCode::End));
     handle(&mut app, key(KeyCode::Enter));
@@ -199,7 +207,7 @@ fn picking_the_unset_inertia_makes_it_explicit_and_undo_unsets_it() {
 fn a_sweep_superseded_by_an_edit_is_dropped() {
     let mut app = solved("ariane5-frm");
     select(&mut app, "initial.alpha_deg");
-    press(&mut app, "w");
+    sweep_around(&mut app);
     let job = app.sweep.take_job().unwrap();
     // Any edit of another field goes through the same path as the panes' edits.
     app.set_field("rocket.mass_kg", "5000").unwrap();
@@ -223,9 +231,9 @@ fn a_sweep_superseded_by_an_edit_is_dropped() {
 fn a_newer_sweep_or_esc_drops_the_older_one() {
     let mut app = solved("ariane5-frm");
     select(&mut app, "initial.alpha_deg");
-    press(&mut app, "w");
+    sweep_around(&mut app);
     let first = run_sweep(&mut app);
-    press(&mut app, "w");
+    sweep_around(&mut app);
     assert!(!app.sweep.accept(first), "superseded by the second w");
     let second = run_sweep(&mut app);
     handle(&mut app, key(KeyCode::Esc));
@@ -265,7 +273,7 @@ fn column_of(text: &str, word: &str) -> Option<usize> {
 fn the_columns_stay_put_as_the_current_value_mark_moves() {
     let mut app = solved("ariane5-frm");
     select(&mut app, "rocket.mass_kg");
-    press(&mut app, "w");
+    sweep_around(&mut app);
     finish_sweep(&mut app);
     let before = screen(&app, 120, 40);
     handle(&mut app, key(KeyCode::End));
@@ -282,30 +290,107 @@ fn the_columns_stay_put_as_the_current_value_mark_moves() {
 }
 
 #[test]
-fn capital_w_sweeps_a_typed_list_or_range() {
+fn w_offers_the_values_around_as_a_range_or_a_list_and_enter_runs_them() {
     let mut app = solved("ariane5-frm");
     select(&mut app, "initial.alpha_deg");
-    press(&mut app, "W");
-    assert!(matches!(app.mode, super::app::Mode::SweepValues(_)));
-    press(&mut app, "70:90:5");
+    press(&mut app, "w");
+    let Mode::SweepValues(line) = &app.mode else {
+        panic!("no prompt: {:?}", app.status);
+    };
+    assert_eq!(line.text(), "80:90:1");
+    assert_eq!(screen(&app, 80, 24).matches("80:90:1").count(), 1);
+    // Multiplicative steps make no range: the prompt lists the values.
+    select_after_esc(&mut app, "rocket.mass_kg");
+    press(&mut app, "w");
+    let Mode::SweepValues(line) = &app.mode else {
+        panic!("no prompt: {:?}", app.status);
+    };
+    let listed = tumble_core::sweep::parse_values(&line.text()).unwrap();
+    let field = fields::find("rocket.mass_kg").unwrap();
+    assert_eq!(listed, values_around(&app.inputs, field, 780_000.0));
     handle(&mut app, key(KeyCode::Enter));
+    assert_eq!(app.sweep.view.as_ref().unwrap().values, listed);
+}
+
+fn select_after_esc(app: &mut App, field: &str) {
+    handle(app, key(KeyCode::Esc));
+    assert_eq!(app.mode, Mode::Normal);
+    select(app, field);
+}
+
+/// Replaces the prompt's text with `text` and presses Enter.
+fn type_values(app: &mut App, text: &str) {
+    press(app, "w");
+    assert!(matches!(app.mode, Mode::SweepValues(_)));
+    handle(
+        app,
+        KeyEvent::new(KeyCode::Char('u'), KeyModifiers::CONTROL),
+    );
+    press(app, text);
+    handle(app, key(KeyCode::Enter));
+}
+
+#[test]
+fn w_sweeps_a_typed_list_or_range() {
+    let mut app = solved("ariane5-frm");
+    select(&mut app, "initial.alpha_deg");
+    type_values(&mut app, "70:90:5");
     let view = app.sweep.view.as_ref().expect("a sweep");
     assert_eq!(view.values, [70.0, 75.0, 80.0, 85.0, 90.0]);
     assert_eq!(view.selected, 3, "the current value's row");
     finish_sweep(&mut app);
     let text = screen(&app, 100, 30);
     assert!(text.contains("70 … 90 deg"), "{text}");
-    press(&mut app, "W");
-    press(&mut app, "80, 82.5,85");
-    handle(&mut app, key(KeyCode::Enter));
+    // w in the sweep view asks again.
+    type_values(&mut app, "80, 82.5,85");
     assert_eq!(app.sweep.view.as_ref().unwrap().values, [80.0, 82.5, 85.0]);
-    press(&mut app, "W");
-    press(&mut app, "1:x:2");
-    handle(&mut app, key(KeyCode::Enter));
-    assert!(app.status.clone().unwrap().error);
-    assert!(
-        app.status.clone().unwrap().text.contains("1:x:2"),
-        "{:?}",
-        app.status
-    );
+}
+
+#[test]
+fn a_bad_entry_keeps_the_prompt_and_its_text_and_names_the_syntax() {
+    let mut app = solved("ariane5-frm");
+    select(&mut app, "initial.alpha_deg");
+    for bad in ["1:x:2", "80,eighty", "90:80:1", ""] {
+        type_values(&mut app, bad);
+        let Mode::SweepValues(line) = &app.mode else {
+            panic!("{bad}: the prompt closed: {:?}", app.status);
+        };
+        assert_eq!(line.text(), bad, "the text as typed");
+        let status = app.status.clone().unwrap();
+        assert!(status.error, "{bad}: {status:?}");
+        assert!(
+            status
+                .text
+                .contains("a list 80,82.5,85 or a range START:STOP:STEP"),
+            "{bad}: {}",
+            status.text
+        );
+        assert!(app.sweep.view.is_none() && app.sweep.take_job().is_none());
+        // The whole reason shows in the prompt at 80×24, where the status bar would cut it.
+        let text = screen(&app, 80, 24);
+        let reason = status.text.split(';').next().unwrap().trim();
+        assert!(popup_text(&text).contains(reason), "{reason}\n{text}");
+        handle(&mut app, key(KeyCode::Esc));
+    }
+}
+
+/// The text inside the prompt of an 80-column screen, its rows joined by spaces.
+fn popup_text(text: &str) -> String {
+    let rows: Vec<String> = text
+        .lines()
+        .map(|l| {
+            let l = l.trim_matches('"');
+            let inner: String = l.chars().skip(9).take(62).collect();
+            inner.trim().to_string()
+        })
+        .collect();
+    rows.join(" ")
+}
+
+#[test]
+fn screen_sweep_prompt_refused_80x24() {
+    let mut app = solved("ariane5-frm");
+    select(&mut app, "initial.alpha_deg");
+    type_values(&mut app, "0:90:0.0001");
+    insta::assert_snapshot!(screen(&app, 80, 24));
 }

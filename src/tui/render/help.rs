@@ -23,8 +23,7 @@ pub const KEYS: &[(&str, &str)] = &[
     ("b", "both roots (minus *)"),
     ("c", "all models"),
     ("o", "pin this run to compare"),
-    ("w", "sweep the field around it"),
-    ("W", "sweep a typed list/range"),
+    ("w", "sweep a typed list/range"),
     ("", "Files"),
     ("p", "open a preset"),
     ("s", "save as a preset file"),
@@ -62,6 +61,9 @@ pub const NOTES: &[&str] = &[
     "Inertia: the default I = mR²/2 is the source's choice (auto). For a realistic pitch \
      inertia set rocket.inertia_kg_m2, e.g. m(R²/4 + l²/12) ≈ 1.67e8 kg·m² for Ariane 5 \
      (oscillations about 7.6× slower); type auto or nothing to go back.",
+    "Sweep: w asks for the values, a list (80,82.5,85) or a range START:STOP:STEP (STOP \
+     included), as tumble sweep's --values and --range take them; it starts with 11 values \
+     around the field's own, which Enter runs. Rows fill in as their runs finish.",
     "Compare: o pins the run on screen; it stays, dimmed, through edits and preset loads, \
      its summary in the last column. o again clears it.",
     "p lists ./presets/*.toml too; s saves there. Files are replaced whole, never half-written.",
@@ -175,7 +177,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, look: Look) {
 }
 
 /// Rows `text` takes when wrapped at words into `width` columns, as the paragraph does.
-fn wrapped_rows(text: &str, width: u16) -> u16 {
+pub(super) fn wrapped_rows(text: &str, width: u16) -> u16 {
     let width = usize::from(width.max(1));
     let mut rows = 1;
     let mut used = 0;

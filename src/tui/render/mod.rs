@@ -50,7 +50,7 @@ pub fn draw(frame: &mut Frame, app: &App) {
         match &app.mode {
             Mode::Help => help::render(frame, area, app, look),
             Mode::Normal | Mode::Edit { .. } => {}
-            other => popup::render(frame, area, other, look),
+            _ => popup::render(frame, area, app, look),
         }
     }
     look.finish(frame.buffer_mut());

@@ -1,7 +1,7 @@
 //! Small windows over the screen: the preset list, name prompts and the overwrite question.
 
 use super::look::Look;
-use crate::tui::app::Mode;
+use crate::tui::app::{App, Mode};
 use crate::tui::line_edit::LineEdit;
 use ratatui::Frame;
 use ratatui::layout::Rect;
@@ -9,8 +9,8 @@ use ratatui::style::{Color, Modifier, Style};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Clear, Paragraph, Wrap};
 
-pub fn render(frame: &mut Frame, area: Rect, mode: &Mode, look: Look) {
-    let (title, lines) = match mode {
+pub fn render(frame: &mut Frame, area: Rect, app: &App, look: Look) {
+    let (title, lines) = match &app.mode {
         Mode::Presets { items, selected } => (
             "Open a preset · Enter opens, Esc cancels",
             preset_lines(items, *selected),
@@ -33,11 +33,7 @@ pub fn render(frame: &mut Frame, area: Rect, mode: &Mode, look: Look) {
         ),
         Mode::SweepValues(line) => (
             "Sweep · Enter runs, Esc cancels",
-            prompt_lines(
-                "Values: a list (80, 82.5, 85) or a range START:STOP:STEP (80:90:2)",
-                line,
-                prompt_room(area),
-            ),
+            sweep_lines(app, line, prompt_room(area), look),
         ),
         Mode::Overwrite { path, .. } => (
             "File exists",
@@ -55,7 +51,12 @@ pub fn render(frame: &mut Frame, area: Rect, mode: &Mode, look: Look) {
         _ => return,
     };
     let width = popup_width(area);
-    let height = (lines.len() as u16 + 2).min(area.height);
+    let inner = width.saturating_sub(2);
+    let rows: u16 = lines
+        .iter()
+        .map(|l| super::help::wrapped_rows(&l.to_string(), inner))
+        .sum();
+    let height = (rows + 2).min(area.height);
     let title = format!(" {} ", look.t(title));
     let (popup, block) = open_box(
         frame,
@@ -118,6 +119,25 @@ fn popup_width(area: Rect) -> u16 {
 /// Cells for the typed text: the popup less its border and the `> ` before the text.
 fn prompt_room(area: Rect) -> usize {
     usize::from(popup_width(area)).saturating_sub(4)
+}
+
+/// The `w` prompt: which field, the two syntaxes, the values, and why the last ones typed
+/// were refused, whole (the status bar would cut a long reason).
+fn sweep_lines(app: &App, line: &LineEdit, room: usize, look: Look) -> Vec<Line<'static>> {
+    let key = app.selected_field().key;
+    let mut lines = vec![Line::from(format!("Values of {key}: a list 80,82.5,85"))];
+    lines.extend(prompt_lines(
+        "or a range START:STOP:STEP (80:90:2, STOP included)",
+        line,
+        room,
+    ));
+    if let Some(status) = app.status.as_ref().filter(|s| s.error) {
+        lines.push(Line::styled(
+            look.t(&status.text).into_owned(),
+            Style::default().fg(Color::Red),
+        ));
+    }
+    lines
 }
 
 fn prompt_lines(question: &str, line: &LineEdit, room: usize) -> Vec<Line<'static>> {
