@@ -122,6 +122,8 @@ pub struct App {
     pub mode: Mode,
     /// How far the help's notes are scrolled (↑↓ inside help).
     pub help_scroll: u16,
+    /// How many of the summary's rows a short pane scrolls past (`<` `>`).
+    pub summary_scroll: u16,
     pub overlay: Overlay,
     pub generation: u64,
     pub solving: bool,
@@ -150,6 +152,7 @@ impl App {
             cursor: [0; SECTIONS.len()],
             mode: Mode::Normal,
             help_scroll: 0,
+            summary_scroll: 0,
             overlay: Overlay::Single,
             generation: 0,
             solving: false,

@@ -95,6 +95,9 @@ fn normal(app: &mut App, key: KeyEvent) {
         }
         KeyCode::Char('[') => app.anim.get_or_insert_with(Anim::default).change_speed(-1),
         KeyCode::Char(']') => app.anim.get_or_insert_with(Anim::default).change_speed(1),
+        // Unshifted too: `,` and `.` are where `<` and `>` sit on most layouts.
+        KeyCode::Char('<' | ',') => scroll_summary(app, -1),
+        KeyCode::Char('>' | '.') => scroll_summary(app, 1),
         KeyCode::Left => scrub(app, -(times as isize)),
         KeyCode::Right => scrub(app, times as isize),
         KeyCode::Esc => {
@@ -122,6 +125,12 @@ fn sweep_view(app: &mut App, code: KeyCode) {
         KeyCode::Char('?') => app.mode = Mode::Help,
         _ => app.say("in the sweep: ↑↓ pick · Enter sets the value · w sweeps again · Esc closes"),
     }
+}
+
+/// The rendering stops at the last row; this keeps the count short of the rows there are.
+fn scroll_summary(app: &mut App, by: i32) {
+    let last = super::render::SUMMARY_ROWS.saturating_sub(1) as i32;
+    app.summary_scroll = (i32::from(app.summary_scroll) + by).clamp(0, last) as u16;
 }
 
 fn primary(app: &App) -> Option<&tumble_core::sim::Run> {

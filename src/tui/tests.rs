@@ -631,6 +631,16 @@ fn screen_animation_mid_way_draws_the_attitude() {
     assert!(text.contains("body · V"), "{text}");
     assert!(text.contains("after impact"), "{text}");
     insta::assert_snapshot!(text);
+    // Smaller windows draw the dial beside the summary, with α and γ under it.
+    for (w, h) in [(80, 24), (100, 30)] {
+        let text = screen(&app, w, h);
+        assert!(text.contains("body · V"), "{w}x{h}\n{text}");
+        assert!(
+            text.contains("α ") && text.contains("γ "),
+            "{w}x{h}\n{text}"
+        );
+        insta::assert_snapshot!(format!("animation_dial_{w}x{h}"), text);
+    }
 }
 
 #[test]
@@ -749,4 +759,78 @@ fn screens_of_both_presets_at_three_sizes() {
             insta::assert_snapshot!(format!("{preset}_{w}x{h}"), screen(&app, w, h));
         }
     }
+}
+
+/// The legend as an 80×24 screen draws it: the rows between the summary and the charts,
+/// runs of spaces made one.
+fn legend_at_80x24(app: &App) -> String {
+    let text = screen(app, 80, 24);
+    let right: Vec<String> = text
+        .lines()
+        .map(|l| l.trim_matches('"').chars().skip(30).collect())
+        .collect();
+    let charts = right
+        .iter()
+        .position(|l| l.contains("┌ Trajectory"))
+        .unwrap();
+    let summary_end = right[..charts]
+        .iter()
+        .rposition(|l| l.contains('┘'))
+        .unwrap();
+    let rows = right[summary_end + 1..charts].join(" ");
+    rows.split_whitespace().collect::<Vec<_>>().join(" ")
+}
+
+#[test]
+fn no_legend_entry_is_shortened_or_dropped_at_80x24() {
+    let mut app = solved("ariane5-frm");
+    assert_eq!(legend_at_80x24(&app), "✕ ┊ impact");
+    press(&mut app, "o");
+    super::keys::open_preset(&mut app, "ariane5-om");
+    finish_solve(&mut app);
+    assert_eq!(legend_at_80x24(&app), "pinned ariane5-frm ✕ ┊ impact");
+    press(&mut app, "b");
+    finish_solve(&mut app);
+    assert_eq!(
+        legend_at_80x24(&app),
+        "plus minus * pinned ariane5-frm ✕ ┊ impact"
+    );
+    press(&mut app, "c");
+    finish_solve(&mut app);
+    assert_eq!(
+        legend_at_80x24(&app),
+        "reduced direct planar pinned ariane5-frm ✕ ┊ impact"
+    );
+    // No chart title carries a legend, whole or cut.
+    let text = screen(&app, 80, 24);
+    for title in ["Trajectory ─", "α(t), unwrapped ─"] {
+        assert!(text.contains(title), "{title}\n{text}");
+    }
+}
+
+#[test]
+fn a_short_summary_scrolls_and_says_which_rows_it_shows() {
+    let mut app = solved("ariane5-om");
+    let text = screen(&app, 80, 24);
+    assert!(text.contains("… rows 1–4 of 13 · < > scroll"), "{text}");
+    assert!(!text.contains("max |α''|"), "{text}");
+    press(&mut app, ">>>");
+    let text = screen(&app, 80, 24);
+    assert!(text.contains("… rows 4–7 of 13"), "{text}");
+    assert!(text.contains("max |α''| (deg/s²) 0.1285"), "{text}");
+    assert!(!text.contains("fall mode"), "{text}");
+    // Past the end it stops at the last rows; `,` is `<` unshifted.
+    press(&mut app, &">".repeat(20));
+    let text = screen(&app, 80, 24);
+    assert!(text.contains("… rows 10–13 of 13"), "{text}");
+    assert!(text.contains("ε-bar small-angle"), "{text}");
+    press(&mut app, &",".repeat(20));
+    assert!(screen(&app, 80, 24).contains("… rows 1–4 of 13"));
+    // A window tall enough shows every row and no note.
+    let text = screen(&app, 160, 50);
+    assert!(
+        text.contains("ε-bar small-angle") && text.contains("fall mode"),
+        "{text}"
+    );
+    assert!(!text.contains("< > scroll"), "{text}");
 }

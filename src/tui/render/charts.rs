@@ -47,24 +47,59 @@ fn curve_style(app: &App, look: Look, i: usize) -> Style {
     }
 }
 
-/// The overlaid runs' names in their colours, for the chart titles.
-fn legend(app: &App, look: Look) -> Vec<(String, Style)> {
-    match &app.shown {
-        Some(shown) if shown.runs.len() > 1 => shown
-            .runs
-            .iter()
-            .enumerate()
-            .map(|(i, (v, _))| (shown.overlay.label(*v), curve_style(app, look, i)))
-            .chain(pinned_legend(app, look))
-            .collect(),
-        _ => pinned_legend(app, look).collect(),
+/// The legend of all three charts: the overlaid runs' names in their colours, the pinned
+/// run, and the impact's marks (✕ where, ┊ when). One entry is one group of spans.
+fn legend_entries(app: &App, look: Look) -> Vec<Vec<Span<'static>>> {
+    let entry = |text: String, style: Style| vec![Span::styled(look.t(&text).into_owned(), style)];
+    let mut out = Vec::new();
+    if let Some(shown) = app.shown.as_ref().filter(|s| s.runs.len() > 1) {
+        for (i, (v, _)) in shown.runs.iter().enumerate() {
+            out.push(entry(shown.overlay.label(*v), curve_style(app, look, i)));
+        }
     }
+    if let Some(p) = &app.pinned {
+        out.push(entry(format!("pinned {}", p.label), look.dim()));
+    }
+    if runs(app).iter().any(|r| r.impact().is_some()) {
+        out.push(vec![
+            Span::styled(look.t("✕").into_owned(), Style::default().fg(IMPACT)),
+            Span::styled(look.t(" ┊ impact").into_owned(), look.dim()),
+        ]);
+    }
+    out
 }
 
-fn pinned_legend(app: &App, look: Look) -> impl Iterator<Item = (String, Style)> {
-    app.pinned
-        .iter()
-        .map(move |p| (format!("pinned {}", p.label), look.dim()))
+/// The legend's entries packed into rows of `width` columns, whole, two spaces apart.
+fn legend_lines(app: &App, look: Look, width: u16) -> Vec<Line<'static>> {
+    let width = usize::from(width);
+    let mut lines: Vec<Vec<Span<'static>>> = Vec::new();
+    let mut used = 0;
+    for entry in legend_entries(app, look) {
+        let w: usize = entry.iter().map(|s| s.content.chars().count()).sum();
+        match lines.last_mut() {
+            Some(line) if used + 2 + w <= width => {
+                line.push(Span::raw("  "));
+                line.extend(entry);
+                used += 2 + w;
+            }
+            _ => {
+                let mut line = vec![Span::raw(" ")];
+                line.extend(entry);
+                lines.push(line);
+                used = 1 + w;
+            }
+        }
+    }
+    lines.into_iter().map(Line::from).collect()
+}
+
+/// Rows the legend takes at `width`: none when there is nothing to name.
+pub fn legend_rows(app: &App, look: Look, width: u16) -> u16 {
+    legend_lines(app, look, width).len() as u16
+}
+
+pub fn legend(frame: &mut Frame, area: Rect, app: &App, look: Look) {
+    frame.render_widget(Paragraph::new(legend_lines(app, look, area.width)), area);
 }
 
 /// The pinned run (`o`), dimmed under the current ones.
@@ -104,27 +139,12 @@ fn waiting(frame: &mut Frame, area: Rect, title: &str, look: Look, app: &App) {
     frame.render_widget(Paragraph::new(look.t(text).into_owned()).block(block), area);
 }
 
-/// The attitude dial beside the trajectory while animating: its width, and the room the
-/// trajectory keeps at least.
-const DIAL_WIDTH: u16 = 15;
-const DIAL_MIN_CHART: u16 = 26;
-
 pub fn trajectory(frame: &mut Frame, area: Rect, app: &App, look: Look) {
     let runs = runs(app);
     if runs.is_empty() {
         return waiting(frame, area, "Trajectory", look, app);
     }
     let now = animated(app);
-    let area = match now {
-        Some(now) if area.width >= DIAL_MIN_CHART + DIAL_WIDTH => {
-            let [chart, dial] =
-                Layout::horizontal([Constraint::Fill(1), Constraint::Length(DIAL_WIDTH)])
-                    .areas(area);
-            attitude_dial(frame, dial, app, &now, look);
-            chart
-        }
-        _ => area,
-    };
     let mut series = pinned_curve(app, look, |r| {
         plot::thin(above_ground(r))
             .map(|s| (s.x, s.altitude))
@@ -143,11 +163,9 @@ pub fn trajectory(frame: &mut Frame, area: Rect, app: &App, look: Look) {
         .iter()
         .filter_map(|r| r.impact().map(|s| (s.x, 0.0)))
         .collect();
-    let mut legend = legend(app, look);
     if !impacts.is_empty() {
         let style = Style::default().fg(IMPACT);
         series.push(Series::scatter(impacts, style, look.point('✕', 'X')));
-        legend.push(("✕ impact".into(), style));
     }
     if let Some(now) = now {
         // After the impact the body stays where it hit, still turning as the run goes on.
@@ -173,15 +191,18 @@ pub fn trajectory(frame: &mut Frame, area: Rect, app: &App, look: Look) {
         y_title: "Z (m)",
         x,
         y,
-        legend,
+        legend: Vec::new(),
     };
     plot::draw(frame, area, look, &axes, &series);
 }
 
 /// A small dial of the attitude under the clock: the body's axis (θ = α + γ, its nose
 /// marked) and the velocity (γ), both in the model's frame, so that the angle between them
-/// is α; then the three angles as numbers.
-fn attitude_dial(frame: &mut Frame, area: Rect, app: &App, now: &Sample, look: Look) {
+/// is α; then the three angles as numbers, as many as fit under at least three rows of dial.
+pub fn attitude_dial(frame: &mut Frame, area: Rect, app: &App, look: Look) {
+    let Some(now) = animated(app) else {
+        return;
+    };
     let theta = now.gamma + now.alpha;
     let body = Style::default().fg(CURSOR);
     let velocity = Style::default().fg(Color::Green);
@@ -190,10 +211,38 @@ fn attitude_dial(frame: &mut Frame, area: Rect, app: &App, now: &Sample, look: L
         Span::styled(look.t(" · ").into_owned(), look.dim()),
         Span::styled("V ", velocity),
     ]);
-    let block = Block::bordered().title(title);
+    let block = Block::bordered()
+        .title(title)
+        .title_bottom(Line::styled(" deg ", look.dim()).right_aligned());
     let inner = block.inner(area);
     frame.render_widget(block, area);
-    let dial_rows = inner.height.saturating_sub(4).clamp(3, 7);
+    let after = app
+        .anim
+        .is_some_and(|a| a.after_impact(app.shown.as_ref().and_then(|s| s.primary())));
+    // The unit once, on the bottom border: `alpha -177.5 deg` would not fit in ASCII.
+    let deg = |v: f64| compact(wrap_deg(v.to_degrees()));
+    let mut lines = vec![
+        Line::from(vec![Span::styled("θ ", body), Span::raw(deg(theta))]),
+        Line::from(vec![
+            Span::styled("γ ", velocity),
+            Span::raw(deg(now.gamma)),
+        ]),
+        Line::from(vec![Span::raw("α "), Span::raw(deg(now.alpha))]),
+    ];
+    if after {
+        lines.push(Line::from(Span::styled(
+            "after impact",
+            Style::default().fg(IMPACT),
+        )));
+    }
+    // A short dial drops the note (the title bar says it too), then θ, which it draws.
+    if inner.height < DIAL_MIN_ROWS + lines.len() as u16 && after {
+        lines.pop();
+    }
+    if inner.height < DIAL_MIN_ROWS + lines.len() as u16 {
+        lines.remove(0);
+    }
+    let dial_rows = inner.height.saturating_sub(lines.len() as u16).min(7);
     let [dial, readings] =
         Layout::vertical([Constraint::Length(dial_rows), Constraint::Fill(1)]).areas(inner);
     // One unit per cell across and two per cell down keeps the dial round.
@@ -221,24 +270,6 @@ fn attitude_dial(frame: &mut Frame, area: Rect, app: &App, now: &Sample, look: L
             ctx.print(c, s, Span::styled(look.t("●").into_owned(), body));
         });
     frame.render_widget(canvas, dial);
-    let after = app
-        .anim
-        .is_some_and(|a| a.after_impact(app.shown.as_ref().and_then(|s| s.primary())));
-    let deg = |v: f64| format!("{} deg", compact(wrap_deg(v.to_degrees())));
-    let mut lines = vec![
-        Line::from(vec![Span::styled("θ ", body), Span::raw(deg(theta))]),
-        Line::from(vec![
-            Span::styled("γ ", velocity),
-            Span::raw(deg(now.gamma)),
-        ]),
-        Line::from(vec![Span::raw("α "), Span::raw(deg(now.alpha))]),
-    ];
-    if after {
-        lines.push(Line::from(Span::styled(
-            "after impact",
-            Style::default().fg(IMPACT),
-        )));
-    }
     let lines: Vec<Line> = lines
         .into_iter()
         .map(|l| {
@@ -252,6 +283,9 @@ fn attitude_dial(frame: &mut Frame, area: Rect, app: &App, now: &Sample, look: L
         .collect();
     frame.render_widget(Paragraph::new(lines), readings);
 }
+
+/// Rows of drawing the dial keeps before its readings.
+const DIAL_MIN_ROWS: u16 = 3;
 
 /// An angle in (−180°, 180°].
 fn wrap_deg(d: f64) -> f64 {
@@ -318,14 +352,12 @@ fn time_chart(
     let x = plot::bounds(all().map(|s| s.t), 0.0);
     let y = plot::bounds(all().map(value), 0.05);
     let vertical = |t: f64| vec![(t, y[0]), (t, y[1])];
-    let mut legend = legend(app, look);
     if let Some(impact) = runs[0].impact() {
         series.push(Series::line(
             vertical(impact.t),
             look.dim(),
             look.point('┊', ':'),
         ));
-        legend.push(("┊ impact".into(), look.dim()));
     }
     if let Some(now) = animated(app) {
         let cursor = Style::default().fg(CURSOR);
@@ -339,13 +371,13 @@ fn time_chart(
         y_title,
         x,
         y,
-        legend,
+        legend: Vec::new(),
     };
     plot::draw(frame, area, look, &axes, &series);
 }
 
 /// The state under the animation clock, on the first run shown.
-fn animated(app: &App) -> Option<Sample> {
+pub fn animated(app: &App) -> Option<Sample> {
     let anim = app.anim?;
     let run = app.shown.as_ref()?.primary()?;
     sample_at(&run.samples, anim.t)

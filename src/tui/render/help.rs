@@ -17,6 +17,7 @@ pub const KEYS: &[(&str, &str)] = &[
     ("+ -", "nudge; choices cycle"),
     ("PgUp PgDn", "ten steps (Shift, _)"),
     ("u", "undo the last change"),
+    ("< >", "scroll the summary"),
     ("", "Runs"),
     ("r", "root of α‴: plus/minus"),
     ("m", "next model"),

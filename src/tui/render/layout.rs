@@ -13,10 +13,23 @@ pub struct Areas {
     pub body: Rect,
     pub params: [Rect; 3],
     pub summary: Rect,
+    /// The charts' one legend, on its own rows so that no title shortens it.
+    pub legend: Rect,
     pub trajectory: Rect,
     pub alpha: Rect,
     pub speed: Rect,
+    /// The attitude dial while animating, where it has room.
+    pub dial: Option<Rect>,
     pub status: Rect,
+}
+
+/// What the panes would like: the summary's room inside its border, the legend's rows for a
+/// width, and whether the attitude dial is drawn.
+pub struct Wanted<'a> {
+    pub summary_lines: u16,
+    pub summary_columns: u16,
+    pub legend_rows: &'a dyn Fn(u16) -> u16,
+    pub dial: bool,
 }
 
 pub fn fits(area: Rect) -> bool {
@@ -26,9 +39,11 @@ pub fn fits(area: Rect) -> bool {
 /// From this width of the chart side on, the summary sits beside the trajectory.
 const WIDE_RIGHT: u16 = 76;
 
-/// `summary_lines` and `summary_columns` are the room the summary would like inside its
-/// border.
-pub fn areas(area: Rect, app: &App, summary_lines: u16, summary_columns: u16) -> Areas {
+/// The attitude dial's width, and the room the chart it is taken from keeps at least.
+const DIAL_WIDTH: u16 = 15;
+const DIAL_MIN_REST: u16 = 26;
+
+pub fn areas(area: Rect, app: &App, wanted: &Wanted) -> Areas {
     let [title, body, status] = Layout::vertical([
         Constraint::Length(1),
         Constraint::Fill(1),
@@ -42,45 +57,83 @@ pub fn areas(area: Rect, app: &App, summary_lines: u16, summary_columns: u16) ->
     };
     let [left, right] =
         Layout::horizontal([Constraint::Length(params_width), Constraint::Fill(1)]).areas(body);
-    let (summary, trajectory, alpha, speed) = if right.width >= WIDE_RIGHT {
-        wide(right, summary_lines, summary_columns)
+    let legend_rows = (wanted.legend_rows)(right.width);
+    let (summary, legend, mut trajectory, alpha, mut speed) = if right.width >= WIDE_RIGHT {
+        wide(right, wanted, legend_rows)
     } else {
-        stacked(right, summary_lines)
+        stacked(right, wanted.summary_lines, legend_rows)
+    };
+    let mut summary = summary;
+    // Beside the trajectory where it is wide enough; else beside the summary in the
+    // stacked layout where its columns keep their room (one run's do), or beside V(t).
+    let dial = if !wanted.dial {
+        None
+    } else if trajectory.width >= DIAL_MIN_REST + DIAL_WIDTH {
+        Some(take_right(&mut trajectory))
+    } else if right.width < WIDE_RIGHT && summary.width >= wanted.summary_columns + 2 + DIAL_WIDTH {
+        Some(take_right(&mut summary))
+    } else if speed.width >= DIAL_MIN_REST + DIAL_WIDTH {
+        Some(take_right(&mut speed))
+    } else {
+        None
     };
     Areas {
         title,
         body,
         params: param_panes(left, app),
         summary,
+        legend,
         trajectory,
         alpha,
         speed,
+        dial,
         status,
     }
 }
 
-/// Summary beside the trajectory on top, α(t) and V(t) side by side below.
-fn wide(right: Rect, lines: u16, columns: u16) -> (Rect, Rect, Rect, Rect) {
-    let top_height = (right.height * 11 / 20).max(lines + 2);
-    let [top, bottom] =
-        Layout::vertical([Constraint::Length(top_height), Constraint::Fill(1)]).areas(right);
-    let [trajectory, summary] =
-        Layout::horizontal([Constraint::Fill(1), Constraint::Length(columns + 2)]).areas(top);
-    let [alpha, speed] =
-        Layout::horizontal([Constraint::Percentage(50), Constraint::Percentage(50)]).areas(bottom);
-    (summary, trajectory, alpha, speed)
+/// Takes [`DIAL_WIDTH`] columns from the right of `rect` and returns them.
+fn take_right(rect: &mut Rect) -> Rect {
+    let [rest, taken] =
+        Layout::horizontal([Constraint::Fill(1), Constraint::Length(DIAL_WIDTH)]).areas(*rect);
+    *rect = rest;
+    taken
 }
 
-/// Summary across the top (as many rows as fit), trajectory beside α(t) over V(t) below.
-fn stacked(right: Rect, lines: u16) -> (Rect, Rect, Rect, Rect) {
+/// Summary beside the trajectory on top, the legend, α(t) and V(t) side by side below.
+/// Returns (summary, legend, trajectory, α, V).
+fn wide(right: Rect, wanted: &Wanted, legend_rows: u16) -> (Rect, Rect, Rect, Rect, Rect) {
+    let top_height = (right.height * 11 / 20).max(wanted.summary_lines + 2);
+    let [top, legend, bottom] = Layout::vertical([
+        Constraint::Length(top_height),
+        Constraint::Length(legend_rows),
+        Constraint::Fill(1),
+    ])
+    .areas(right);
+    let [trajectory, summary] = Layout::horizontal([
+        Constraint::Fill(1),
+        Constraint::Length(wanted.summary_columns + 2),
+    ])
+    .areas(top);
+    let [alpha, speed] =
+        Layout::horizontal([Constraint::Percentage(50), Constraint::Percentage(50)]).areas(bottom);
+    (summary, legend, trajectory, alpha, speed)
+}
+
+/// Summary across the top (as many rows as fit), the legend, then the trajectory beside α(t)
+/// over V(t). Returns (summary, legend, trajectory, α, V).
+fn stacked(right: Rect, lines: u16, legend_rows: u16) -> (Rect, Rect, Rect, Rect, Rect) {
     let summary_height = (lines + 2).min((right.height / 3).max(5));
-    let [summary, charts] =
-        Layout::vertical([Constraint::Length(summary_height), Constraint::Fill(1)]).areas(right);
+    let [summary, legend, charts] = Layout::vertical([
+        Constraint::Length(summary_height),
+        Constraint::Length(legend_rows),
+        Constraint::Fill(1),
+    ])
+    .areas(right);
     let [trajectory, series] =
         Layout::horizontal([Constraint::Percentage(50), Constraint::Percentage(50)]).areas(charts);
     let [alpha, speed] =
         Layout::vertical([Constraint::Percentage(50), Constraint::Percentage(50)]).areas(series);
-    (summary, trajectory, alpha, speed)
+    (summary, legend, trajectory, alpha, speed)
 }
 
 /// Every pane whole when they fit; otherwise the focused pane takes the room and the

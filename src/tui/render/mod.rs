@@ -18,6 +18,7 @@ use ratatui::Frame;
 use ratatui::layout::Rect;
 use ratatui::style::{Color, Style};
 use ratatui::widgets::{Paragraph, Wrap};
+pub use summary::ROWS as SUMMARY_ROWS;
 
 pub fn draw(frame: &mut Frame, app: &App) {
     let look = Look {
@@ -28,12 +29,14 @@ pub fn draw(frame: &mut Frame, app: &App) {
     if !layout::fits(area) {
         too_small(frame, area, look);
     } else {
-        let areas = layout::areas(
-            area,
-            app,
-            summary::wanted_lines(app),
-            summary::wanted_columns(app),
-        );
+        let legend_rows = |width| charts::legend_rows(app, look, width);
+        let wanted = layout::Wanted {
+            summary_lines: summary::wanted_lines(app),
+            summary_columns: summary::wanted_columns(app),
+            legend_rows: &legend_rows,
+            dial: charts::animated(app).is_some(),
+        };
+        let areas = layout::areas(area, app, &wanted);
         bars::title(frame, areas.title, app, look);
         if let Some(view) = &app.sweep.view {
             sweep::render(frame, areas.body, app, view, look);
@@ -42,7 +45,11 @@ pub fn draw(frame: &mut Frame, app: &App) {
                 params::render(frame, *rect, app, look, pane);
             }
             summary::render(frame, areas.summary, app, look);
+            charts::legend(frame, areas.legend, app, look);
             charts::trajectory(frame, areas.trajectory, app, look);
+            if let Some(dial) = areas.dial {
+                charts::attitude_dial(frame, dial, app, look);
+            }
             charts::alpha(frame, areas.alpha, app, look);
             charts::speed(frame, areas.speed, app, look);
         }

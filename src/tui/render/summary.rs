@@ -30,6 +30,8 @@ const LABELS: [&str; 13] = [
     "small-angle case",
     "ε̄ small-angle",
 ];
+/// Rows of the summary, for the keys that scroll it.
+pub const ROWS: usize = LABELS.len();
 const LABEL_WIDTH: u16 = 18;
 /// Room for the widest value (`0.014…0.119`, `FRM->OM 123s`).
 const VALUE_WIDTH: u16 = 13;
@@ -200,7 +202,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, look: Look) {
     if let Some(p) = &app.pinned {
         columns.push((p.label.clone(), values(&p.run), look.dim()));
     }
-    // A short pane shows the first rows and says how many it leaves out.
+    // A short pane shows the rows from where `<` `>` scrolled it and says which they are.
     let header_lines = match (columns.len() > 1, app.pinned.is_some()) {
         (false, _) => 0,
         (true, pinned) => 1 + pinned as u16,
@@ -211,9 +213,11 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, look: Look) {
     } else {
         LABELS.len()
     };
+    let first = usize::from(app.summary_scroll).min(LABELS.len() - shown_rows);
     let rows: Vec<Row> = LABELS
         .iter()
         .enumerate()
+        .skip(first)
         .take(shown_rows)
         .map(|(r, label)| {
             let mut cells = vec![Span::styled(shown_label(label, look), look.dim())];
@@ -224,8 +228,16 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, look: Look) {
         })
         .collect();
     let table_area = if shown_rows < LABELS.len() && room > 0 {
-        let hidden = LABELS.len() - shown_rows;
-        let note = format!("… {hidden} more rows: a taller window");
+        let note = if shown_rows == 0 {
+            format!("{} rows: a taller window", LABELS.len())
+        } else {
+            format!(
+                "… rows {}–{} of {} · < > scroll",
+                first + 1,
+                first + shown_rows,
+                LABELS.len()
+            )
+        };
         let [table, bottom] =
             Layout::vertical([Constraint::Fill(1), Constraint::Length(1)]).areas(table_area);
         frame.render_widget(
