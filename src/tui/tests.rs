@@ -834,3 +834,22 @@ fn a_short_summary_scrolls_and_says_which_rows_it_shows() {
     );
     assert!(!text.contains("< > scroll"), "{text}");
 }
+
+#[test]
+fn a_narrow_summary_shows_whole_columns_and_counts_the_others() {
+    let mut app = solved("ariane5-frm");
+    press(&mut app, "o");
+    press(&mut app, "c");
+    finish_solve(&mut app);
+    let text = screen(&app, 80, 24);
+    assert!(text.contains("reduced        direct"), "{text}");
+    assert!(text.contains("+2 columns: a wider window ┘"), "{text}");
+    let text = screen(&app, 100, 30);
+    assert!(text.contains("+1 column: a wider window ┘"), "{text}");
+    let text = screen(&app, 160, 50);
+    assert!(
+        text.contains("pinned (o)") && !text.contains("wider window"),
+        "{text}"
+    );
+    insta::assert_snapshot!("all_models_pinned_80x24", screen(&app, 80, 24));
+}

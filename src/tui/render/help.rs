@@ -57,7 +57,8 @@ pub const NOTES: &[&str] = &[
      small-angle case names which.",
     "α' and α'' are the pitch rate dα/dt and d²α/dt², written with dots over the α in the \
      CLI (terminals disagree on the width of a dot over a letter): deg/s and deg/s² \
-     everywhere. model is run.model: reduced (the source's closed form, with a root of α‴ \
+     on screen and in the CLI's tables; the exported CSV names its own units \
+     (alpha_acc_rad_s2). model is run.model: reduced (the source's closed form, with a root of α‴ \
      to choose: plus, or minus *) or direct (no root).",
     "Inertia: the default I = mR²/2 is the source's choice (auto). For a realistic pitch \
      inertia set rocket.inertia_kg_m2, e.g. m(R²/4 + l²/12) ≈ 1.67e8 kg·m² for Ariane 5 \

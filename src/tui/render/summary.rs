@@ -202,8 +202,57 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, look: Look) {
     if let Some(p) = &app.pinned {
         columns.push((p.label.clone(), values(&p.run), look.dim()));
     }
+    let pinned_column = app.pinned.as_ref().map(|_| columns.len() - 1);
+    // Several columns each get a header naming their run, even when some are left out.
+    let named = columns.len() > 1;
+    // Only whole columns: those that do not fit are left out, last first, and counted on
+    // the bottom border.
+    let column_width = |(i, (name, col, _)): (usize, &(String, [String; LABELS.len()], Style))| {
+        let note = if Some(i) == pinned_column {
+            "pinned (o)"
+        } else {
+            "now"
+        };
+        col.iter()
+            .map(|v| shown_value(v, look))
+            .chain([look.t(name).into_owned(), note.to_string()])
+            .map(|t| t.chars().count() as u16)
+            .max()
+            .unwrap_or(0)
+    };
+    let needed: Vec<u16> = columns.iter().enumerate().map(column_width).collect();
+    let room = table_area.width.saturating_sub(LABEL_WIDTH);
+    let mut fitting = 0;
+    let mut used = 0;
+    for w in &needed {
+        if used + 1 + w > room && fitting > 0 {
+            break;
+        }
+        used += 1 + w;
+        fitting += 1;
+    }
+    let hidden_columns = columns.len() - fitting;
+    columns.truncate(fitting);
+    if hidden_columns > 0 {
+        let s = if hidden_columns == 1 { "" } else { "s" };
+        let note = format!(" +{hidden_columns} column{s}: a wider window ");
+        // On the bottom border, short of its right corner.
+        let bottom = Rect {
+            y: area.y + area.height.saturating_sub(1),
+            height: 1,
+            width: area.width.saturating_sub(1),
+            ..area
+        };
+        let note = Line::styled(
+            look.t(&note).into_owned(),
+            Style::default().fg(Color::Yellow),
+        );
+        frame.render_widget(note.right_aligned(), bottom);
+    }
+    let widest = needed.iter().take(fitting).copied().max().unwrap_or(0);
+    let even = fitting as u16 * (widest + 1) <= room;
     // A short pane shows the rows from where `<` `>` scrolled it and says which they are.
-    let header_lines = match (columns.len() > 1, app.pinned.is_some()) {
+    let header_lines = match (named, app.pinned.is_some()) {
         (false, _) => 0,
         (true, pinned) => 1 + pinned as u16,
     };
@@ -251,13 +300,19 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, look: Look) {
     } else {
         table_area
     };
+    // Evenly spread where the widest fits every share, else each as wide as it needs.
     let mut widths = vec![Constraint::Length(LABEL_WIDTH)];
-    widths.extend(columns.iter().map(|_| Constraint::Fill(1)));
+    widths.extend(needed.iter().take(fitting).map(|&w| {
+        if even {
+            Constraint::Fill(1)
+        } else {
+            Constraint::Length(w)
+        }
+    }));
     let mut table = Table::new(rows, widths).column_spacing(1);
-    if columns.len() > 1 {
+    if named {
         // With a pin, a second line says which column is which.
         let pinned = app.pinned.is_some();
-        let last = columns.len() - 1;
         let mut header = vec![Cell::from("")];
         for (i, (name, _, style)) in columns.iter().enumerate() {
             let mut lines = vec![Line::styled(
@@ -265,7 +320,11 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, look: Look) {
                 style.add_modifier(Modifier::BOLD),
             )];
             if pinned {
-                let note = if i == last { "pinned (o)" } else { "now" };
+                let note = if Some(i) == pinned_column {
+                    "pinned (o)"
+                } else {
+                    "now"
+                };
                 lines.push(Line::styled(note, *style));
             }
             header.push(Cell::from(Text::from(lines)));
