@@ -851,5 +851,15 @@ fn a_narrow_summary_shows_whole_columns_and_counts_the_others() {
         text.contains("pinned (o)") && !text.contains("wider window"),
         "{text}"
     );
-    insta::assert_snapshot!("all_models_pinned_80x24", screen(&app, 80, 24));
+    // A title too long for its chart loses what follows its comma, not its end.
+    let text = screen(&app, 100, 30);
+    assert!(text.contains("┌ V(t) ─"), "{text}");
+    let text = screen(&app, 160, 50);
+    assert!(
+        text.contains("V(t), free-fall frame | air-relative"),
+        "{text}"
+    );
+    for (w, h) in [(80, 24), (100, 30)] {
+        insta::assert_snapshot!(format!("all_models_pinned_{w}x{h}"), screen(&app, w, h));
+    }
 }

@@ -95,18 +95,27 @@ pub fn draw(frame: &mut Frame, area: Rect, look: Look, axes: &Axes, series: &[Se
         labels.push(Span::raw(ticks[1].clone()));
         Axis::default().bounds([lo, hi]).labels(labels)
     };
-    let mut title = vec![Span::styled(
-        format!(" {} ", look.t(axes.title)),
-        look.title(),
-    )];
+    let mut moved = Vec::new();
     for (name, fits) in [(axes.y_title, y_fits), (axes.x_title, x_fits)] {
         if !fits {
-            title.push(Span::styled(format!("{} ", look.t(name)), look.dim()));
+            moved.push(Span::styled(format!("{} ", look.t(name)), look.dim()));
         }
     }
+    // The title whole, or what comes before its comma (`V(t)` of `V(t), free-fall frame`)
+    // rather than cut at the border.
+    let room = usize::from(area.width.saturating_sub(2));
+    let moved_width: usize = moved.iter().map(|s| s.content.chars().count()).sum();
+    let whole = format!(" {} ", look.t(axes.title));
+    let name = match axes.title.split_once(", ") {
+        Some((short, _)) if whole.chars().count() + moved_width > room => {
+            format!(" {} ", look.t(short))
+        }
+        _ => whole,
+    };
+    let mut title = vec![Span::styled(name, look.title())];
+    title.extend(moved);
     // Legend entries as they fit the top border: whole, else their first word (`pinned`
     // for `pinned ariane5-frm`), else none; the curves' names come first.
-    let room = usize::from(area.width.saturating_sub(2));
     let mut used: usize = title.iter().map(|s| s.content.chars().count()).sum();
     for (name, style) in &axes.legend {
         let name = look.t(name);
