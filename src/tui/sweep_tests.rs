@@ -114,6 +114,13 @@ fn screen_sweep_ascii_is_plain_ascii() {
         let stray: Vec<char> = text.chars().filter(|c| !c.is_ascii()).collect();
         assert!(stray.is_empty(), "non-ASCII {stray:?}\n{text}");
     }
+    // The prompt and a refusal in it, which quotes the core's message.
+    type_values(&mut app, "80:90:−1");
+    assert!(matches!(app.mode, Mode::SweepValues(_)));
+    let text = screen(&app, 80, 24);
+    assert!(text.contains("Values of initial.alpha_deg"), "{text}");
+    let stray: Vec<char> = text.chars().filter(|c| !c.is_ascii()).collect();
+    assert!(stray.is_empty(), "non-ASCII {stray:?}\n{text}");
 }
 
 #[test]
