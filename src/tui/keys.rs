@@ -115,8 +115,9 @@ fn sweep_view(app: &mut App, code: KeyCode) {
     match code {
         KeyCode::Up | KeyCode::Char('k') => sweep::move_selection(app, -1),
         KeyCode::Down | KeyCode::Char('j') => sweep::move_selection(app, 1),
-        KeyCode::Home => sweep::move_selection(app, -(sweep::VALUES as isize)),
-        KeyCode::End => sweep::move_selection(app, sweep::VALUES as isize),
+        // A typed sweep has up to MAX_TYPED rows, more than the VALUES `w` offers.
+        KeyCode::Home => sweep::move_selection(app, -(sweep::MAX_TYPED as isize)),
+        KeyCode::End => sweep::move_selection(app, sweep::MAX_TYPED as isize),
         KeyCode::Enter => sweep::pick(app),
         KeyCode::Esc => sweep::close(app),
         KeyCode::Char('u') => app.undo(),

@@ -348,6 +348,12 @@ fn w_sweeps_a_typed_list_or_range() {
     finish_sweep(&mut app);
     let text = screen(&app, 100, 30);
     assert!(text.contains("70 … 90 deg"), "{text}");
+    // Home and End reach the first and last rows of a long typed sweep.
+    type_values(&mut app, "0:40:1");
+    handle(&mut app, key(KeyCode::End));
+    assert_eq!(app.sweep.view.as_ref().unwrap().selected, 40);
+    handle(&mut app, key(KeyCode::Home));
+    assert_eq!(app.sweep.view.as_ref().unwrap().selected, 0);
     // w in the sweep view asks again.
     type_values(&mut app, "80, 82.5,85");
     assert_eq!(app.sweep.view.as_ref().unwrap().values, [80.0, 82.5, 85.0]);
