@@ -238,7 +238,7 @@ fn prompt(
 /// under the message that says what is wrong with it.
 fn sweep_values(app: &mut App, key: KeyEvent, mut line: LineEdit) {
     match key.code {
-        KeyCode::Esc => app.say("sweep cancelled"),
+        KeyCode::Esc => app.say("nothing new swept (the prompt is closed)"),
         KeyCode::Enter => {
             if !sweep::start_typed(app, &line.text()) {
                 app.mode = Mode::SweepValues(line);

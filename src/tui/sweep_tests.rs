@@ -407,3 +407,23 @@ fn screen_sweep_prompt_refused_80x24() {
     type_values(&mut app, "0:90:0.0001");
     insta::assert_snapshot!(screen(&app, 80, 24));
 }
+
+#[test]
+fn esc_in_the_prompt_leaves_the_sweep_on_screen_running() {
+    let mut app = solved("ariane5-frm");
+    select(&mut app, "initial.alpha_deg");
+    sweep_around(&mut app);
+    let job = app.sweep.take_job().unwrap();
+    press(&mut app, "w");
+    handle(&mut app, key(KeyCode::Esc));
+    assert_eq!(app.mode, Mode::Normal);
+    assert!(app.sweep.view.as_ref().is_some_and(|v| v.running()));
+    assert!(!job.cancel.load(std::sync::atomic::Ordering::SeqCst));
+    assert!(
+        app.status
+            .clone()
+            .unwrap()
+            .text
+            .contains("nothing new swept")
+    );
+}
