@@ -641,6 +641,11 @@ fn screen_animation_mid_way_draws_the_attitude() {
         );
         insta::assert_snapshot!(format!("animation_dial_{w}x{h}"), text);
     }
+    // With a pin too the dial stays, and the summary counts the column it gives up.
+    press(&mut app, "o");
+    let text = screen(&app, 80, 24);
+    assert!(text.contains("body · V"), "{text}");
+    assert!(text.contains("+1 column: a wider window"), "{text}");
 }
 
 #[test]

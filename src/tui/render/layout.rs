@@ -1,5 +1,6 @@
 //! Where every pane goes, in one place.
 
+use super::summary::ONE_RUN_COLUMNS;
 use crate::tui::app::{App, SECTIONS, pane_fields};
 use ratatui::layout::{Constraint, Layout, Rect};
 
@@ -65,12 +66,13 @@ pub fn areas(area: Rect, app: &App, wanted: &Wanted) -> Areas {
     };
     let mut summary = summary;
     // Beside the trajectory where it is wide enough; else beside the summary in the
-    // stacked layout where its columns keep their room (one run's do), or beside V(t).
+    // stacked layout where one run's column keeps its room (the summary counts the columns
+    // it then leaves out), or beside V(t).
     let dial = if !wanted.dial {
         None
     } else if trajectory.width >= DIAL_MIN_REST + DIAL_WIDTH {
         Some(take_right(&mut trajectory))
-    } else if right.width < WIDE_RIGHT && summary.width >= wanted.summary_columns + 2 + DIAL_WIDTH {
+    } else if right.width < WIDE_RIGHT && summary.width >= ONE_RUN_COLUMNS + 2 + DIAL_WIDTH {
         Some(take_right(&mut summary))
     } else if speed.width >= DIAL_MIN_REST + DIAL_WIDTH {
         Some(take_right(&mut speed))

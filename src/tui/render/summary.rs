@@ -51,6 +51,9 @@ pub fn wanted_lines(app: &App) -> u16 {
     LABELS.len() as u16 + header + failure
 }
 
+/// Columns the pane needs inside its border for the labels and one run.
+pub const ONE_RUN_COLUMNS: u16 = LABEL_WIDTH + VALUE_WIDTH + 1;
+
 /// Columns the pane would like inside its border: labels plus one column per run.
 pub fn wanted_columns(app: &App) -> u16 {
     LABEL_WIDTH + column_count(app).max(1) as u16 * (VALUE_WIDTH + 1)
