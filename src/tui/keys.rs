@@ -36,7 +36,7 @@ pub fn handle(app: &mut App, key: KeyEvent) {
         Mode::Presets { items, selected } => presets(app, key, items, selected),
         Mode::SaveAs(line) => prompt(app, key, line, Mode::SaveAs, save),
         Mode::ExportAs(line) => prompt(app, key, line, Mode::ExportAs, export),
-        Mode::SweepValues(line) => prompt(app, key, line, Mode::SweepValues, sweep::start_typed),
+        Mode::SweepValues(line) => sweep_values(app, key, line),
         Mode::Overwrite { path, contents } => match key.code {
             KeyCode::Char('y' | 'Y') => write(app, &path, &contents),
             KeyCode::Char('n' | 'N') | KeyCode::Esc => {
@@ -72,8 +72,7 @@ fn normal(app: &mut App, key: KeyEvent) {
         KeyCode::PageDown => app.nudge(-1, BIG_NUDGE),
         KeyCode::Char('u') => app.undo(),
         KeyCode::Char('o') => app.toggle_pin(),
-        KeyCode::Char('w') => sweep::start(app),
-        KeyCode::Char('W') => sweep::ask(app),
+        KeyCode::Char('w') => sweep::ask(app),
         KeyCode::Char('r') if !app.has_root() => no_root(app, "r"),
         KeyCode::Char('b') if !app.has_root() && app.overlay != Overlay::Roots => no_root(app, "b"),
         KeyCode::Char('r') => app.cycle("run.root"),
@@ -96,6 +95,9 @@ fn normal(app: &mut App, key: KeyEvent) {
         }
         KeyCode::Char('[') => app.anim.get_or_insert_with(Anim::default).change_speed(-1),
         KeyCode::Char(']') => app.anim.get_or_insert_with(Anim::default).change_speed(1),
+        // Unshifted too: `,` and `.` are where `<` and `>` sit on most layouts.
+        KeyCode::Char('<' | ',') => scroll_summary(app, -1),
+        KeyCode::Char('>' | '.') => scroll_summary(app, 1),
         KeyCode::Left => scrub(app, -(times as isize)),
         KeyCode::Right => scrub(app, times as isize),
         KeyCode::Esc => {
@@ -107,25 +109,29 @@ fn normal(app: &mut App, key: KeyEvent) {
 }
 
 /// The sweep view covers the panes, so it takes the keys: pick a row, set its value, undo,
-/// sweep again around the value, close. An undo that changes what the table describes
+/// sweep again, close. An undo that changes what the table describes
 /// closes it.
 fn sweep_view(app: &mut App, code: KeyCode) {
     match code {
         KeyCode::Up | KeyCode::Char('k') => sweep::move_selection(app, -1),
         KeyCode::Down | KeyCode::Char('j') => sweep::move_selection(app, 1),
-        KeyCode::Home => sweep::move_selection(app, -(sweep::VALUES as isize)),
-        KeyCode::End => sweep::move_selection(app, sweep::VALUES as isize),
+        // A typed sweep has up to MAX_TYPED rows, more than the VALUES `w` offers.
+        KeyCode::Home => sweep::move_selection(app, -(sweep::MAX_TYPED as isize)),
+        KeyCode::End => sweep::move_selection(app, sweep::MAX_TYPED as isize),
         KeyCode::Enter => sweep::pick(app),
         KeyCode::Esc => sweep::close(app),
         KeyCode::Char('u') => app.undo(),
-        KeyCode::Char('w') => sweep::start(app),
-        KeyCode::Char('W') => sweep::ask(app),
+        KeyCode::Char('w') => sweep::ask(app),
         KeyCode::Char('q') => app.quit = true,
         KeyCode::Char('?') => app.mode = Mode::Help,
-        _ => app.say(
-            "in the sweep: ↑↓ pick · Enter sets the value · w sweeps again · W types values · Esc closes",
-        ),
+        _ => app.say("in the sweep: ↑↓ pick · Enter sets the value · w sweeps again · Esc closes"),
     }
+}
+
+/// The rendering stops at the last row; this keeps the count short of the rows there are.
+fn scroll_summary(app: &mut App, by: i32) {
+    let last = super::render::SUMMARY_ROWS.saturating_sub(1) as i32;
+    app.summary_scroll = (i32::from(app.summary_scroll) + by).clamp(0, last) as u16;
 }
 
 fn primary(app: &App) -> Option<&tumble_core::sim::Run> {
@@ -224,6 +230,23 @@ fn prompt(
         _ => {
             line.handle(key);
             app.mode = again(line);
+        }
+    }
+}
+
+/// The `w` prompt: Enter sweeps; refused values leave the prompt open with the text as typed,
+/// under the message that says what is wrong with it.
+fn sweep_values(app: &mut App, key: KeyEvent, mut line: LineEdit) {
+    match key.code {
+        KeyCode::Esc => app.say("nothing new swept (the prompt is closed)"),
+        KeyCode::Enter => {
+            if !sweep::start_typed(app, &line.text()) {
+                app.mode = Mode::SweepValues(line);
+            }
+        }
+        _ => {
+            line.handle(key);
+            app.mode = Mode::SweepValues(line);
         }
     }
 }

@@ -17,14 +17,14 @@ pub const KEYS: &[(&str, &str)] = &[
     ("+ -", "nudge; choices cycle"),
     ("PgUp PgDn", "ten steps (Shift, _)"),
     ("u", "undo the last change"),
+    ("< >", "scroll the summary"),
     ("", "Runs"),
     ("r", "root of α‴: plus/minus"),
     ("m", "next model"),
     ("b", "both roots (minus *)"),
     ("c", "all models"),
     ("o", "pin this run to compare"),
-    ("w", "sweep the field around it"),
-    ("W", "sweep a typed list/range"),
+    ("w", "sweep a typed list/range"),
     ("", "Files"),
     ("p", "open a preset"),
     ("s", "save as a preset file"),
@@ -57,11 +57,15 @@ pub const NOTES: &[&str] = &[
      small-angle case names which.",
     "α' and α'' are the pitch rate dα/dt and d²α/dt², written with dots over the α in the \
      CLI (terminals disagree on the width of a dot over a letter): deg/s and deg/s² \
-     everywhere. model is run.model: reduced (the source's closed form, with a root of α‴ \
+     on screen and in the CLI's tables; the exported CSV names its own units \
+     (alpha_acc_rad_s2). model is run.model: reduced (the source's closed form, with a root of α‴ \
      to choose: plus, or minus *) or direct (no root).",
     "Inertia: the default I = mR²/2 is the source's choice (auto). For a realistic pitch \
      inertia set rocket.inertia_kg_m2, e.g. m(R²/4 + l²/12) ≈ 1.67e8 kg·m² for Ariane 5 \
      (oscillations about 7.6× slower); type auto or nothing to go back.",
+    "Sweep: w asks for the values, a list (80,82.5,85) or a range START:STOP:STEP (STOP \
+     included), as tumble sweep's --values and --range take them; it starts with 11 values \
+     around the field's own, which Enter runs. Rows fill in as their runs finish.",
     "Compare: o pins the run on screen; it stays, dimmed, through edits and preset loads, \
      its summary in the last column. o again clears it.",
     "p lists ./presets/*.toml too; s saves there. Files are replaced whole, never half-written.",
@@ -175,7 +179,7 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, look: Look) {
 }
 
 /// Rows `text` takes when wrapped at words into `width` columns, as the paragraph does.
-fn wrapped_rows(text: &str, width: u16) -> u16 {
+pub(super) fn wrapped_rows(text: &str, width: u16) -> u16 {
     let width = usize::from(width.max(1));
     let mut rows = 1;
     let mut used = 0;

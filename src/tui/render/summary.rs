@@ -30,6 +30,8 @@ const LABELS: [&str; 13] = [
     "small-angle case",
     "ε̄ small-angle",
 ];
+/// Rows of the summary, for the keys that scroll it.
+pub const ROWS: usize = LABELS.len();
 const LABEL_WIDTH: u16 = 18;
 /// Room for the widest value (`0.014…0.119`, `FRM->OM 123s`).
 const VALUE_WIDTH: u16 = 13;
@@ -48,6 +50,9 @@ pub fn wanted_lines(app: &App) -> u16 {
     };
     LABELS.len() as u16 + header + failure
 }
+
+/// Columns the pane needs inside its border for the labels and one run.
+pub const ONE_RUN_COLUMNS: u16 = LABEL_WIDTH + VALUE_WIDTH + 1;
 
 /// Columns the pane would like inside its border: labels plus one column per run.
 pub fn wanted_columns(app: &App) -> u16 {
@@ -200,8 +205,57 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, look: Look) {
     if let Some(p) = &app.pinned {
         columns.push((p.label.clone(), values(&p.run), look.dim()));
     }
-    // A short pane shows the first rows and says how many it leaves out.
-    let header_lines = match (columns.len() > 1, app.pinned.is_some()) {
+    let pinned_column = app.pinned.as_ref().map(|_| columns.len() - 1);
+    // Several columns each get a header naming their run, even when some are left out.
+    let named = columns.len() > 1;
+    // Only whole columns: those that do not fit are left out, last first, and counted on
+    // the bottom border.
+    let column_width = |(i, (name, col, _)): (usize, &(String, [String; LABELS.len()], Style))| {
+        let note = if Some(i) == pinned_column {
+            "pinned (o)"
+        } else {
+            "now"
+        };
+        col.iter()
+            .map(|v| shown_value(v, look))
+            .chain([look.t(name).into_owned(), note.to_string()])
+            .map(|t| t.chars().count() as u16)
+            .max()
+            .unwrap_or(0)
+    };
+    let needed: Vec<u16> = columns.iter().enumerate().map(column_width).collect();
+    let room = table_area.width.saturating_sub(LABEL_WIDTH);
+    let mut fitting = 0;
+    let mut used = 0;
+    for w in &needed {
+        if used + 1 + w > room && fitting > 0 {
+            break;
+        }
+        used += 1 + w;
+        fitting += 1;
+    }
+    let hidden_columns = columns.len() - fitting;
+    columns.truncate(fitting);
+    if hidden_columns > 0 {
+        let s = if hidden_columns == 1 { "" } else { "s" };
+        let note = format!(" +{hidden_columns} column{s}: a wider window ");
+        // On the bottom border, short of its right corner.
+        let bottom = Rect {
+            y: area.y + area.height.saturating_sub(1),
+            height: 1,
+            width: area.width.saturating_sub(1),
+            ..area
+        };
+        let note = Line::styled(
+            look.t(&note).into_owned(),
+            Style::default().fg(Color::Yellow),
+        );
+        frame.render_widget(note.right_aligned(), bottom);
+    }
+    let widest = needed.iter().take(fitting).copied().max().unwrap_or(0);
+    let even = fitting as u16 * (widest + 1) <= room;
+    // A short pane shows the rows from where `<` `>` scrolled it and says which they are.
+    let header_lines = match (named, app.pinned.is_some()) {
         (false, _) => 0,
         (true, pinned) => 1 + pinned as u16,
     };
@@ -211,9 +265,11 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, look: Look) {
     } else {
         LABELS.len()
     };
+    let first = usize::from(app.summary_scroll).min(LABELS.len() - shown_rows);
     let rows: Vec<Row> = LABELS
         .iter()
         .enumerate()
+        .skip(first)
         .take(shown_rows)
         .map(|(r, label)| {
             let mut cells = vec![Span::styled(shown_label(label, look), look.dim())];
@@ -224,8 +280,16 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, look: Look) {
         })
         .collect();
     let table_area = if shown_rows < LABELS.len() && room > 0 {
-        let hidden = LABELS.len() - shown_rows;
-        let note = format!("… {hidden} more rows: a taller window");
+        let note = if shown_rows == 0 {
+            format!("{} rows: a taller window", LABELS.len())
+        } else {
+            format!(
+                "… rows {}–{} of {} · < > scroll",
+                first + 1,
+                first + shown_rows,
+                LABELS.len()
+            )
+        };
         let [table, bottom] =
             Layout::vertical([Constraint::Fill(1), Constraint::Length(1)]).areas(table_area);
         frame.render_widget(
@@ -239,13 +303,19 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, look: Look) {
     } else {
         table_area
     };
+    // Evenly spread where the widest fits every share, else each as wide as it needs.
     let mut widths = vec![Constraint::Length(LABEL_WIDTH)];
-    widths.extend(columns.iter().map(|_| Constraint::Fill(1)));
+    widths.extend(needed.iter().take(fitting).map(|&w| {
+        if even {
+            Constraint::Fill(1)
+        } else {
+            Constraint::Length(w)
+        }
+    }));
     let mut table = Table::new(rows, widths).column_spacing(1);
-    if columns.len() > 1 {
+    if named {
         // With a pin, a second line says which column is which.
         let pinned = app.pinned.is_some();
-        let last = columns.len() - 1;
         let mut header = vec![Cell::from("")];
         for (i, (name, _, style)) in columns.iter().enumerate() {
             let mut lines = vec![Line::styled(
@@ -253,7 +323,11 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, look: Look) {
                 style.add_modifier(Modifier::BOLD),
             )];
             if pinned {
-                let note = if i == last { "pinned (o)" } else { "now" };
+                let note = if Some(i) == pinned_column {
+                    "pinned (o)"
+                } else {
+                    "now"
+                };
                 lines.push(Line::styled(note, *style));
             }
             header.push(Cell::from(Text::from(lines)));
