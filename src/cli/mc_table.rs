@@ -3,6 +3,7 @@
 
 use std::fmt::Write;
 use tumble_core::dispersion::Accumulator;
+use tumble_core::dispersion::histogram::{Histogram, MARKS};
 use tumble_core::dispersion::stats::{Interval, MetricStats, Tolerance};
 use tumble_core::dispersion::summary::{KINDS, Share, Summary};
 
@@ -10,8 +11,6 @@ use tumble_core::dispersion::summary::{KINDS, Share, Summary};
 const BINS: usize = 16;
 /// Widest bar, in characters.
 const BAR: usize = 48;
-/// The character each mode's share of a bar is drawn with, in the order of [`KINDS`].
-const MARKS: [char; 5] = ['o', '#', '+', 'x', '?'];
 
 fn num(v: Option<f64>) -> String {
     match v {
@@ -61,44 +60,25 @@ fn metric(out: &mut String, name: &str, m: &MetricStats) {
 }
 
 /// Impact X in [`BINS`] bins, each bar split by mode.
-fn histogram(out: &mut String, acc: &Accumulator, summary: &Summary) {
-    let x = &summary.impact.x_m;
-    let (Some(lo), Some(hi)) = (x.min, x.max) else {
+fn histogram(out: &mut String, acc: &Accumulator) {
+    let Some(h) = Histogram::impact_x(acc, BINS) else {
         return;
     };
-    let width = (hi - lo) / BINS as f64;
-    let mut counts = [[0u64; 5]; BINS];
-    for (mode, v) in acc.impact_x() {
-        let bin = if width > 0.0 {
-            (((v - lo) / width) as usize).min(BINS - 1)
-        } else {
-            0
-        };
-        let m = KINDS.iter().position(|&k| k == mode).unwrap_or(4);
-        counts[bin][m] += 1;
-    }
-    let bins = if width > 0.0 { BINS } else { 1 };
-    let most = counts
-        .iter()
-        .map(|c| c.iter().sum::<u64>())
-        .max()
-        .unwrap_or(1)
-        .max(1);
+    let most = h.most();
     let legend: Vec<String> = KINDS
         .iter()
         .zip(MARKS)
         .map(|(k, c)| format!("{c} {}", k.label()))
         .collect();
     let _ = writeln!(out, "\nimpact x_m histogram ({})", legend.join(", "));
-    for (b, c) in counts.iter().take(bins).enumerate() {
+    for (b, c) in h.counts.iter().enumerate() {
         let total: u64 = c.iter().sum();
         let mut bar = String::new();
         for (m, &n) in c.iter().enumerate() {
             let len = (n as f64 / most as f64 * BAR as f64).round() as usize;
             bar.extend(std::iter::repeat_n(MARKS[m], len));
         }
-        let from = lo + b as f64 * width;
-        let _ = writeln!(out, "  {:>12} │{bar} {total}", num(Some(from)));
+        let _ = writeln!(out, "  {:>12} │{bar} {total}", num(Some(h.start(b))));
     }
 }
 
@@ -155,7 +135,7 @@ pub fn table(s: &Summary, acc: &Accumulator) -> String {
             );
         }
     }
-    histogram(&mut out, acc, s);
+    histogram(&mut out, acc);
     let _ = writeln!(
         out,
         "\n{:.0} samples/s, {:.2} s",

@@ -10,6 +10,7 @@
 pub mod binomial;
 pub mod dist;
 mod error;
+pub mod histogram;
 pub mod merge;
 pub mod ordered;
 pub mod outcome;
