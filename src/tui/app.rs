@@ -2,6 +2,7 @@
 //! Rendering reads this and nothing else.
 
 use super::anim::Anim;
+use super::dispersion::Dispersions;
 use super::line_edit::LineEdit;
 use super::sweep::Sweeps;
 use super::variant::{Overlay, Variant};
@@ -133,6 +134,8 @@ pub struct App {
     pub pinned: Option<Pinned>,
     /// The sweep view (`w`) and its background work.
     pub sweep: Sweeps,
+    /// The dispersion pane (`d`) and its background work.
+    pub dispersion: Dispersions,
     pub ascii: bool,
     /// No colours: the terminal has none.
     pub mono: bool,
@@ -159,6 +162,7 @@ impl App {
             anim: None,
             pinned: None,
             sweep: Sweeps::default(),
+            dispersion: Dispersions::default(),
             ascii,
             mono: false,
             quit: false,
@@ -337,6 +341,7 @@ impl App {
     /// longer describes the inputs.
     pub fn request_solve(&mut self) {
         self.sweep.follow(&self.inputs);
+        self.dispersion.follow(&self.inputs);
         self.generation += 1;
         self.solving = true;
         self.job = Some(Job {

@@ -2,6 +2,7 @@
 //! The solver worker and the sweep pool send on the same channel.
 //! The main loop blocks on the receiving end, so an idle explorer uses no CPU.
 
+use super::disperser::Update;
 use super::sweeper::Swept;
 use super::worker::Solved;
 use crossterm::event::{self as term, KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
@@ -25,6 +26,8 @@ pub enum Event {
         outcome: Box<Result<Run, String>>,
     },
     Swept(Swept),
+    /// A block of the dispersion (`d`) of some generation, or its end.
+    Dispersion(Update),
 }
 
 /// Joins an escape sequence that arrived in pieces: Esc, then `[` and its final

@@ -2,6 +2,7 @@
 
 use super::anim::Anim;
 use super::app::{App, Mode, Shown};
+use super::dispersion;
 use super::files;
 use super::line_edit::LineEdit;
 use super::sweep;
@@ -74,6 +75,7 @@ fn normal(app: &mut App, key: KeyEvent) {
         KeyCode::Char('o') => app.toggle_pin(),
         KeyCode::Char('w') => sweep::start(app),
         KeyCode::Char('W') => sweep::ask(app),
+        KeyCode::Char('d') => dispersion::toggle(app),
         KeyCode::Char('r') if !app.has_root() => no_root(app, "r"),
         KeyCode::Char('b') if !app.has_root() && app.overlay != Overlay::Roots => no_root(app, "b"),
         KeyCode::Char('r') => app.cycle("run.root"),
@@ -98,6 +100,7 @@ fn normal(app: &mut App, key: KeyEvent) {
         KeyCode::Char(']') => app.anim.get_or_insert_with(Anim::default).change_speed(1),
         KeyCode::Left => scrub(app, -(times as isize)),
         KeyCode::Right => scrub(app, times as isize),
+        KeyCode::Esc if app.dispersion.view.is_some() => dispersion::close(app),
         KeyCode::Esc => {
             app.anim = None;
             app.status = None;

@@ -6,6 +6,8 @@
 
 pub mod anim;
 pub mod app;
+pub mod disperser;
+pub mod dispersion;
 pub mod event;
 mod files;
 pub mod keys;
@@ -19,11 +21,14 @@ pub mod variant;
 pub mod worker;
 
 #[cfg(test)]
+mod dispersion_tests;
+#[cfg(test)]
 mod sweep_tests;
 #[cfg(test)]
 mod tests;
 
 use app::App;
+use disperser::Disperser;
 use event::Event;
 use ratatui::Terminal;
 use ratatui::backend::Backend;
@@ -80,6 +85,7 @@ pub fn open(options: Options) -> Result<(), TuiError> {
     let (events, inbox) = mpsc::channel();
     let mut worker = Worker::spawn(Arc::new(tumble_core::run), events.clone());
     let sweeper = Sweeper::new(events.clone());
+    let disperser = Disperser::new(events.clone());
     let mut session = terminal::Session::enter()?;
     event::spawn_input_thread(events);
     run_loop(
@@ -88,6 +94,7 @@ pub fn open(options: Options) -> Result<(), TuiError> {
         &inbox,
         &mut worker,
         &sweeper,
+        &disperser,
     )
     .map_err(TuiError::Terminal)
 }
@@ -100,6 +107,7 @@ pub fn run_loop<B: Backend>(
     inbox: &Receiver<Event>,
     worker: &mut Worker,
     sweeper: &Sweeper,
+    disperser: &Disperser,
 ) -> Result<(), B::Error> {
     let mut last_tick = Instant::now();
     while !app.quit {
@@ -108,6 +116,9 @@ pub fn run_loop<B: Backend>(
         }
         if let Some(job) = app.sweep.take_job() {
             sweeper.submit(job);
+        }
+        if let Some(job) = app.dispersion.take_job() {
+            disperser.submit(job);
         }
         terminal.draw(|frame| render::draw(frame, app))?;
         let playing = app.anim.is_some_and(|a| a.playing);
@@ -143,6 +154,9 @@ pub fn run_loop<B: Backend>(
             }
             Some(Event::Swept(swept)) => {
                 app.sweep.accept(swept);
+            }
+            Some(Event::Dispersion(update)) => {
+                app.dispersion.update(update);
             }
             Some(Event::Resize) | None => {}
         }

@@ -461,12 +461,21 @@ fn the_real_loop_runs_on_a_test_backend_until_q() {
     let (events, inbox) = mpsc::channel();
     let mut worker = super::worker::Worker::spawn(Arc::new(tumble_core::run), events.clone());
     let sweeper = super::sweeper::Sweeper::new(events.clone());
+    let disperser = super::disperser::Disperser::new(events.clone());
     // Keys queue up before the loop starts: the overlay key, then quit.
     for c in ['b', 'q'] {
         events.send(Event::Key(key(KeyCode::Char(c)))).unwrap();
     }
     let mut terminal = Terminal::new(TestBackend::new(100, 30)).unwrap();
-    super::run_loop(&mut terminal, &mut app, &inbox, &mut worker, &sweeper).unwrap();
+    super::run_loop(
+        &mut terminal,
+        &mut app,
+        &inbox,
+        &mut worker,
+        &sweeper,
+        &disperser,
+    )
+    .unwrap();
     assert!(app.quit);
     assert_eq!(app.overlay, Overlay::Roots);
     assert!(terminal.backend().to_string().contains("ariane5-om"));

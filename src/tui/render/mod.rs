@@ -2,6 +2,7 @@
 
 mod bars;
 mod charts;
+mod dispersion;
 mod help;
 mod layout;
 pub mod look;
@@ -45,6 +46,9 @@ pub fn draw(frame: &mut Frame, app: &App) {
             charts::trajectory(frame, areas.trajectory, app, look);
             charts::alpha(frame, areas.alpha, app, look);
             charts::speed(frame, areas.speed, app, look);
+            if let Some(view) = &app.dispersion.view {
+                dispersion::render(frame, &areas, view, look);
+            }
         }
         bars::status(frame, areas.status, app, look);
         match &app.mode {
