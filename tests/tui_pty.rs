@@ -166,6 +166,21 @@ fn the_explorer_solves_overlays_edits_sweeps_and_quits_cleanly() {
     let alpha = screen.lines().find(|l| l.contains("attack"));
     assert!(alpha.is_some_and(|l| l.contains(" 81 deg")), "{screen}");
 
+    // d disperses these inputs in the background; an edit clears it, Esc closes it.
+    tmux.keys(&["d"]);
+    tmux.wait_for("Dispersion of ariane5-om");
+    // The first block of samples fills the histogram in.
+    let screen = tmux.wait_for("bars by mode");
+    assert!(
+        screen.contains("q0.95") && screen.contains("Wilson"),
+        "{screen}"
+    );
+    assert!(screen.contains("│█"), "a histogram bar: {screen}");
+    tmux.keys(&["+"]);
+    tmux.wait_for("the inputs changed");
+    tmux.keys(&["u", "Escape"]);
+    tmux.wait_for("dispersion closed");
+
     // o pins this run; it stays, dimmed, while another preset is opened.
     tmux.keys(&["o"]);
     tmux.wait_for("pinned (o)");
@@ -228,6 +243,10 @@ fn a_c_locale_or_a_plain_term_gets_plain_ascii() {
         tmux.wait_for_gone("Esc closes");
         tmux.keys(&["Space"]);
         assert_plain(&tmux.wait_for("playing"));
+        tmux.keys(&["d"]);
+        assert_plain(&tmux.wait_for("bars by mode"));
+        tmux.keys(&["Escape"]);
+        tmux.wait_for("dispersion c");
         tmux.keys(&["q"]);
         assert!(
             tmux.wait_for("tumble-exit=").contains("tumble-exit=0"),

@@ -18,16 +18,16 @@ use tumble_core::preset;
 /// above it is cut to it (`tumble mc` runs them all).
 pub const MAX_SAMPLES: u64 = 2000;
 
-/// What is dispersed when the preset has no `[dispersion]` table: (key, distribution, what
-/// the help says). Normal, centred on the current value.
+/// What is dispersed when the preset has no `[dispersion]` table: (key, σ, whether σ is
+/// relative, how the help states it). Normal, centred on the current value.
 pub const DEFAULT_SPREAD: [(&str, f64, bool, &str); 4] = [
-    ("initial.alpha_deg", 2.0, false, "σ 2 deg"),
-    ("initial.alpha_rate_deg_s", 0.5, false, "σ 0.5 deg/s"),
-    ("initial.speed_m_s", 0.05, true, "σ 5 %"),
-    ("rocket.mass_kg", 0.05, true, "σ 5 %"),
+    ("initial.alpha_deg", 2.0, false, "sigma 2 deg"),
+    ("initial.alpha_rate_deg_s", 0.5, false, "sigma 0.5 deg/s"),
+    ("initial.speed_m_s", 0.05, true, "sigma 5 %"),
+    ("rocket.mass_kg", 0.05, true, "sigma 5 %"),
 ];
 
-/// [`DEFAULT_SPREAD`] as distributions: the third field says whether σ is relative.
+/// [`DEFAULT_SPREAD`] as distributions.
 pub fn default_spread() -> BTreeMap<String, RawDist> {
     DEFAULT_SPREAD
         .iter()

@@ -186,7 +186,9 @@ fn the_ascii_pane_draws_no_byte_above_0x7e() {
         let text = screen(&app, w, h);
         let stray: Vec<char> = text.chars().filter(|&c| c > '~').collect();
         assert!(stray.is_empty(), "{w}x{h}: {stray:?}\n{text}");
-        // The modes are told apart by their marks.
+        // The modes are told apart by their marks, in the legend and in the bars.
         assert!(text.contains("o OM") && text.contains("# FRM"), "{text}");
+        let bar = |l: &&str| l.contains(" |#") || l.contains(" |o");
+        assert!(text.lines().filter(bar).count() > 3, "{text}");
     }
 }

@@ -259,3 +259,24 @@ fn histogram(frame: &mut Frame, area: Rect, view: &DispersionView, look: Look) {
     }
     frame.render_widget(Paragraph::new(lines), area);
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::tui::dispersion::{DEFAULT_SPREAD, MAX_SAMPLES};
+
+    #[test]
+    fn the_help_states_the_default_spreads_and_the_cap() {
+        let note = super::super::help::NOTES
+            .iter()
+            .find(|n| n.starts_with("Dispersion"))
+            .expect("a note on d");
+        let note = note.split_whitespace().collect::<Vec<_>>().join(" ");
+        for (key, _, _, said) in DEFAULT_SPREAD {
+            assert!(note.contains(&format!("{key} {said}")), "{key}: {note}");
+        }
+        assert!(
+            note.contains(&format!("at most {MAX_SAMPLES} samples")),
+            "{note}"
+        );
+    }
+}

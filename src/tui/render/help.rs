@@ -25,6 +25,7 @@ pub const KEYS: &[(&str, &str)] = &[
     ("o", "pin this run to compare"),
     ("w", "sweep the field around it"),
     ("W", "sweep a typed list/range"),
+    ("d", "dispersion of these inputs"),
     ("", "Files"),
     ("p", "open a preset"),
     ("s", "save as a preset file"),
@@ -64,6 +65,14 @@ pub const NOTES: &[&str] = &[
      (oscillations about 7.6× slower); type auto or nothing to go back.",
     "Compare: o pins the run on screen; it stays, dimmed, through edits and preset loads, \
      its summary in the last column. o again clears it.",
+    "Dispersion: d runs the current inputs' dispersion in the background, at most 2000 \
+     samples (tumble mc runs more), drawn from the preset's [dispersion] table; a preset \
+     without one gets normal spreads around the current values: initial.alpha_deg sigma \
+     2 deg, initial.alpha_rate_deg_s sigma 0.5 deg/s, initial.speed_m_s sigma 5 %, \
+     rocket.mass_kg sigma 5 %. The pane gives each fall mode's probability with its 95 % \
+     Wilson interval, the 5/50/95 % quantiles of impact X with their 95 % intervals, the \
+     one-sided Wilks bounds (95 % confidence) and the histogram by mode. An edit, undo or \
+     preset load cancels it or clears its result; d or Esc closes it.",
     "p lists ./presets/*.toml too; s saves there. Files are replaced whole, never half-written.",
 ];
 
