@@ -149,6 +149,17 @@ fn d_again_or_esc_closes_the_pane_and_cancels_its_run() {
 }
 
 #[test]
+fn an_edit_typed_under_a_pane_that_covers_the_body_shows_the_field() {
+    let mut app = finished("ariane5-frm");
+    handle(&mut app, key(KeyCode::Enter));
+    let typing = screen(&app, 80, 24);
+    assert!(!typing.contains("Dispersion of"), "{typing}");
+    assert!(screen(&app, 120, 40).contains("Dispersion of"));
+    handle(&mut app, key(KeyCode::Esc));
+    assert!(screen(&app, 80, 24).contains("Dispersion of"));
+}
+
+#[test]
 fn the_pane_counts_every_sample_once() {
     let app = finished("ariane5-frm");
     let view = app.dispersion.view.as_ref().unwrap();

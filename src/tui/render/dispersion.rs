@@ -5,6 +5,7 @@
 
 use super::layout::Areas;
 use super::look::Look;
+use crate::tui::app::{App, Mode};
 use crate::tui::dispersion::{DispersionView, State};
 use crate::tui::values::compact;
 use ratatui::Frame;
@@ -35,7 +36,7 @@ const COLOURS: [Color; 5] = [
     Color::Gray,
 ];
 
-pub fn render(frame: &mut Frame, areas: &Areas, view: &DispersionView, look: Look) {
+pub fn render(frame: &mut Frame, areas: &Areas, app: &App, view: &DispersionView, look: Look) {
     let side = areas
         .summary
         .union(areas.trajectory)
@@ -43,6 +44,9 @@ pub fn render(frame: &mut Frame, areas: &Areas, view: &DispersionView, look: Loo
         .union(areas.speed);
     let area = if side.width >= MIN_SIDE_WIDTH {
         side
+    } else if matches!(app.mode, Mode::Edit { .. }) {
+        // Covering the whole body, it would hide the value being typed.
+        return;
     } else {
         areas.body
     };

@@ -47,7 +47,7 @@ pub fn draw(frame: &mut Frame, app: &App) {
             charts::alpha(frame, areas.alpha, app, look);
             charts::speed(frame, areas.speed, app, look);
             if let Some(view) = &app.dispersion.view {
-                dispersion::render(frame, &areas, view, look);
+                dispersion::render(frame, &areas, app, view, look);
             }
         }
         bars::status(frame, areas.status, app, look);
