@@ -1,5 +1,5 @@
 //! The one event enum of the explorer and the thread that feeds terminal input into it.
-//! The solver worker and the sweep pool send on the same channel.
+//! The solver worker, the sweep pool and the dispersion pool send on the same channel.
 //! The main loop blocks on the receiving end, so an idle explorer uses no CPU.
 
 use super::disperser::Update;

@@ -1,7 +1,8 @@
 //! The terminal explorer: tune a falling body's parameters and watch it fall.
 //!
 //! One event channel feeds the loop: keys and resizes from the input thread, results from
-//! the solver thread, progress and results of a sweep (`w`) from the sweep pool. The loop blocks on it, so an idle explorer uses no CPU; it wakes on a
+//! the solver thread, progress and results of a sweep (`w`) from the sweep pool, blocks of a
+//! dispersion (`d`) from its own pool. The loop blocks on it, so an idle explorer uses no CPU; it wakes on a
 //! timer only while an animation plays.
 
 pub mod anim;
