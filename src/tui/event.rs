@@ -1,7 +1,8 @@
 //! The one event enum of the explorer and the thread that feeds terminal input into it.
-//! The solver worker and the sweep pool send on the same channel.
+//! The solver worker, the sweep pool and the dispersion pool send on the same channel.
 //! The main loop blocks on the receiving end, so an idle explorer uses no CPU.
 
+use super::disperser::Update;
 use super::sweeper::Swept;
 use super::worker::Solved;
 use crossterm::event::{self as term, KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
@@ -25,6 +26,8 @@ pub enum Event {
         outcome: Box<Result<Run, String>>,
     },
     Swept(Swept),
+    /// A block of the dispersion (`d`) of some generation, or its end.
+    Dispersion(Update),
 }
 
 /// Joins an escape sequence that arrived in pieces: Esc, then `[` and its final
