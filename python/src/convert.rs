@@ -69,6 +69,64 @@ pub fn assignments(set: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<String>> {
     Ok(out)
 }
 
+/// `disperse=` as `KEY=DIST` arguments of `--disperse`: a mapping of keys to distributions
+/// (each a dict such as `{"dist": "normal", "sigma": 10}` or the TOML inline table as text),
+/// or a sequence of `"KEY=DIST"` strings as on the command line.
+pub fn distributions(disperse: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<String>> {
+    let Some(disperse) = disperse.filter(|d| !d.is_none()) else {
+        return Ok(Vec::new());
+    };
+    if let Ok(dict) = disperse.cast::<PyDict>() {
+        return dict
+            .iter()
+            .map(|(k, v)| Ok(format!("{}={}", k.extract::<String>()?, dist_text(&v)?)))
+            .collect();
+    }
+    if disperse.is_instance_of::<PyString>() {
+        return Err(PyTypeError::new_err(
+            "disperse= takes a dict {key: distribution} or a list of \"KEY=DIST\" strings, \
+             not one string",
+        ));
+    }
+    let mut out = Vec::new();
+    for item in disperse.try_iter()? {
+        out.push(item?.extract::<String>()?);
+    }
+    Ok(out)
+}
+
+/// One distribution as the TOML inline table `--disperse` takes: text as given, a dict as
+/// `{ dist = "normal", sigma = 10 }` (text values quoted, numbers in their shortest exact form).
+fn dist_text(dist: &Bound<'_, PyAny>) -> PyResult<String> {
+    if let Ok(s) = dist.cast::<PyString>() {
+        return Ok(s.to_string());
+    }
+    let Ok(dict) = dist.cast::<PyDict>() else {
+        return Err(PyTypeError::new_err(format!(
+            "a distribution must be a dict such as {{\"dist\": \"normal\", \"sigma\": 10}} \
+             or its TOML text, not {}",
+            dist.get_type().name()?
+        )));
+    };
+    let mut parts = Vec::new();
+    for (k, v) in dict.iter() {
+        let key = k.extract::<String>()?;
+        let value = if let Ok(s) = v.cast::<PyString>() {
+            // A JSON string is a TOML basic string.
+            serde_json::to_string(&s.to_string())
+                .map_err(|e| PyTypeError::new_err(e.to_string()))?
+        } else if v.is_none() {
+            return Err(PyTypeError::new_err(format!(
+                "distribution parameter {key}: a number or a str, not None"
+            )));
+        } else {
+            value_text(&v)?
+        };
+        parts.push(format!("{key} = {value}"));
+    }
+    Ok(format!("{{ {} }}", parts.join(", ")))
+}
+
 /// A list of numbers given as a Python sequence or as the command line's text, kept as text
 /// so the core parses it exactly as the flag would be parsed.
 pub fn values_text(values: &Bound<'_, PyAny>) -> PyResult<String> {

@@ -1,11 +1,14 @@
 //! The Python module `tumble` (built by maturin as `tumble._tumble`, re-exported by
-//! `tumble/__init__.py`): presets, inputs, runs, sweeps and maps of `tumble-core`, with the
-//! command line's validation and messages. Solves run with the GIL released on rayon's pool
+//! `tumble/__init__.py`): presets, inputs, runs, sweeps, maps and dispersions of `tumble-core`,
+//! with the command line's validation and messages. Solves run with the GIL released on rayon's pool
 //! while the calling thread watches for Ctrl-C.
 
+mod arrow_stream;
 mod convert;
 mod errors;
 mod inputs;
+mod mc;
+mod records;
 mod run;
 mod sweep;
 mod wait;
@@ -25,11 +28,13 @@ fn _tumble(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<run::Run>()?;
     m.add_class::<sweep::Sweep>()?;
     m.add_class::<sweep::Map>()?;
+    m.add_class::<mc::Dispersion>()?;
     m.add_function(wrap_pyfunction!(inputs::presets, m)?)?;
     m.add_function(wrap_pyfunction!(inputs::keys, m)?)?;
     m.add_function(wrap_pyfunction!(run::run, m)?)?;
     m.add_function(wrap_pyfunction!(run::_solve_seconds, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::sweep, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::map, m)?)?;
+    m.add_function(wrap_pyfunction!(mc::mc, m)?)?;
     Ok(())
 }

@@ -1,7 +1,8 @@
 """How a rocket, a spent stage or debris falls once its engines stop.
 
 ``tumble`` runs the model of the ``tumble`` command line from Python: ``run`` one preset,
-``sweep`` one input over many values, ``map`` the fall mode over two inputs. Inputs are checked
+``sweep`` one input over many values, ``map`` the fall mode over two inputs, ``mc`` a
+dispersion (Monte Carlo) run whose records come as a ``pyarrow.Table``. Inputs are checked
 as ``--set`` checks them and errors carry the command line's messages: ``InputError`` (a
 ``ValueError``) for bad input, ``RunError`` (a ``RuntimeError``) for a run that diverged.
 Solves release the GIL, sweeps and maps use every core, and Ctrl-C cancels a call within one
@@ -16,6 +17,7 @@ solver step.
 from ._tumble import (
     DEFAULT_PRESET,
     MAX_RUNS,
+    Dispersion,
     InputError,
     Inputs,
     Map,
@@ -24,6 +26,7 @@ from ._tumble import (
     Sweep,
     keys,
     map,
+    mc,
     presets,
     run,
     sweep,
@@ -32,6 +35,7 @@ from ._tumble import (
 __all__ = [
     "DEFAULT_PRESET",
     "MAX_RUNS",
+    "Dispersion",
     "InputError",
     "Inputs",
     "Map",
@@ -40,6 +44,7 @@ __all__ = [
     "Sweep",
     "keys",
     "map",
+    "mc",
     "presets",
     "run",
     "sweep",
