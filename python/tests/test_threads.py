@@ -113,3 +113,33 @@ def test_a_sweep_in_another_thread_runs_beside_the_main_one():
     run = tumble.run("ariane5-frm")
     worker.join()
     assert len(results["sweep"]) == 5 and run.summary["mode"]["kind"] == "FRM"
+
+
+def test_keyboard_interrupt_stops_a_long_dispersion_promptly():
+    # A million samples: many minutes of work on any machine.
+    timer, sent = interrupt_after(1.0)
+    with pytest.raises(KeyboardInterrupt):
+        tumble.mc("ariane5-frm", samples=1_000_000)
+    stopped = time.perf_counter()
+    timer.join()
+    assert sent, "the dispersion ended before the interrupt"
+    assert stopped - sent[0] < 0.5, f"{stopped - sent[0]:.3f} s from Ctrl-C to the exception"
+    assert tumble.mc("ariane5-om", samples=10).summary["samples"] == 10
+
+
+def test_python_runs_while_another_thread_runs_a_dispersion():
+    def count_while_alive(worker):
+        worker.start()
+        start, n = time.perf_counter(), 0
+        while worker.is_alive():
+            n += 1
+        worker.join()
+        return n / (time.perf_counter() - start)
+
+    done = []
+    dispersion = threading.Thread(
+        target=lambda: done.append(tumble.mc("ariane5-frm", samples=2000).summary))
+    idle = count_while_alive(threading.Thread(target=time.sleep, args=(0.3,)))
+    running = count_while_alive(dispersion)
+    assert done and done[0]["samples"] == 2000
+    assert running > 0.1 * idle, f"{running:.0f} loops/s beside mc, {idle:.0f} beside a sleep"
