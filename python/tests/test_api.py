@@ -76,12 +76,36 @@ def test_sweep_rows_and_frame():
     assert frame["value"].tolist() == [5.0, 85.0]
 
 
+def test_a_dispersion_runs_without_pyarrow_and_says_what_its_records_need():
+    # In a fresh interpreter where `import pyarrow` fails, as where it is not installed.
+    import subprocess
+    import sys
+
+    script = """
+import sys
+sys.modules["pyarrow"] = None
+import tumble
+d = tumble.mc("ariane5-om", samples=5)
+assert d.summary["samples"] == 5 and len(d) == 5
+for get in (lambda: d.records, d.to_pandas):
+    try:
+        get()
+    except ImportError as e:
+        assert "pip install pyarrow" in str(e), e
+    else:
+        raise AssertionError("no ImportError")
+print("ok")
+"""
+    out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True)
+    assert out.returncode == 0 and out.stdout == "ok\n", out.stdout + out.stderr
+
+
 def test_everything_has_a_docstring():
     for name in tumble.__all__:
         obj = getattr(tumble, name)
         if callable(obj):
             assert obj.__doc__ and len(obj.__doc__) > 20, name
-    for cls in (tumble.Inputs, tumble.Run, tumble.Sweep, tumble.Map):
+    for cls in (tumble.Inputs, tumble.Run, tumble.Sweep, tumble.Map, tumble.Dispersion):
         for attr, member in vars(cls).items():
             if not attr.startswith("_"):
                 assert member.__doc__, f"{cls.__name__}.{attr}"

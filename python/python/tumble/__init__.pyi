@@ -1,4 +1,5 @@
-"""Type stubs for tumble: runs, sweeps and fall-mode maps of falling rockets, stages and debris."""
+"""Type stubs for tumble: runs, sweeps, fall-mode maps and dispersions of falling rockets, stages
+and debris."""
 
 import os
 from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple, Union, final
@@ -139,4 +140,35 @@ def map(
     set: _Set = None,
 ) -> Map:
     """Maps the fall mode over ``x`` × ``y`` beside the pendulum picture's prediction, on all
+    cores off the GIL; Ctrl-C cancels. InputError for bad options."""
+
+_Dist = Union[str, Mapping[str, Union[float, int, str]]]
+
+@final
+class Dispersion:
+    """The result of a dispersion run: its summary and one record per sample."""
+
+    @property
+    def summary(self) -> Dict[str, Any]:
+        """The summary, equal to ``tumble mc --format json``."""
+    @property
+    def records(self) -> Any:
+        """The records as a ``pyarrow.Table``, equal to ``pyarrow.parquet.read_table`` of the
+        file ``tumble mc --out FILE.parquet`` writes (ImportError without pyarrow)."""
+    def to_pandas(self) -> Any:
+        """The records as a pandas DataFrame (needs pyarrow and pandas)."""
+    def __arrow_c_stream__(self, requested_schema: Optional[object] = None) -> object:
+        """The records as an Arrow C stream capsule (the Arrow PyCapsule interface)."""
+    def __len__(self) -> int: ...
+
+def mc(
+    preset: Union[str, "os.PathLike[str]", None] = None,
+    *,
+    set: _Set = None,
+    disperse: Union[Mapping[str, _Dist], Sequence[str], None] = None,
+    samples: Optional[int] = None,
+    seed: Optional[int] = None,
+    shard: Optional[str] = None,
+) -> Dispersion:
+    """A dispersion (Monte Carlo) run of a preset with the options of ``tumble mc``, on all
     cores off the GIL; Ctrl-C cancels. InputError for bad options."""
