@@ -150,7 +150,7 @@ pub fn mc(
 fn pyarrow(py: Python<'_>) -> PyResult<Bound<'_, PyModule>> {
     py.import("pyarrow").map_err(|e| {
         let err = PyImportError::new_err(
-            "the records need pyarrow (14 or newer), which is not installed: pip install pyarrow",
+            "the records need pyarrow (15 or newer), which is not installed: pip install pyarrow",
         );
         err.set_cause(py, Some(e));
         err
