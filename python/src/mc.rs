@@ -5,7 +5,7 @@
 use crate::records::Records;
 use crate::{arrow_stream, convert, errors, inputs, wait};
 use arrow_array::RecordBatch;
-use pyo3::exceptions::{PyImportError, PyKeyboardInterrupt, PyRuntimeError};
+use pyo3::exceptions::{PyImportError, PyKeyboardInterrupt, PyRuntimeError, PyTypeError};
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
 use pyo3::types::PyCapsule;
@@ -111,6 +111,12 @@ pub fn mc(
     shard: Option<&str>,
 ) -> PyResult<Dispersion> {
     let preset = match preset.filter(|p| !p.is_none()) {
+        Some(p) if p.cast::<inputs::Inputs>().is_ok() => {
+            return Err(PyTypeError::new_err(
+                "mc takes a preset's name or path, whose [dispersion] table it reads, not \
+                 Inputs; give the changes as set= instead",
+            ));
+        }
         Some(p) => inputs::name_or_path(p)?,
         None => preset::DEFAULT_PRESET.to_string(),
     };
@@ -192,8 +198,8 @@ impl Dispersion {
     }
 
     /// The records as an Arrow C stream (the Arrow PyCapsule interface), for any library that
-    /// reads one: ``pyarrow.table(d)``, ``polars.from_arrow(d)``, DuckDB. The schema is always
-    /// the records'; a ``requested_schema`` is not applied.
+    /// reads one, e.g. ``pyarrow.table(d)``. The schema is always the records'; a
+    /// ``requested_schema`` is not applied.
     #[pyo3(signature = (requested_schema=None))]
     fn __arrow_c_stream__<'py>(
         &self,

@@ -95,6 +95,11 @@ def test_values_of_the_wrong_type_raise_type_error(options):
         tumble.mc("ariane5-om", **options)
 
 
+def test_inputs_are_refused_for_the_preset_whose_dispersion_table_mc_reads():
+    with pytest.raises(TypeError, match="set="):
+        tumble.mc(tumble.Inputs.load("ariane5-om"))
+
+
 def test_a_negative_sample_count_or_seed_is_refused():
     for options in ({"samples": -1}, {"seed": -1}, {"seed": 2**64}):
         with pytest.raises(OverflowError):
