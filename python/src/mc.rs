@@ -43,6 +43,7 @@ fn meta(preset: &str, plan: &Plan, samples: u64, shard: Shard, header: &Header) 
         seed: plan.seed,
         samples,
         shard,
+        // The package's version, kept the binary's: the records tests compare the two.
         version: env!("CARGO_PKG_VERSION").to_string(),
         keys: plan.spec.names(),
     }
