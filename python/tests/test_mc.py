@@ -140,6 +140,9 @@ def test_the_stream_can_be_read_more_than_once():
     second = pa.RecordBatchReader.from_stream(d).read_all()
     assert first.equals(second) and first.equals(d.records)
     assert d.records is d.records, "converted once"
+    # Both tables view the same buffers, the package's own: handed over, never copied.
+    address = lambda t: t.column("impact_x_m").chunks[0].buffers()[1].address  # noqa: E731
+    assert address(first) == address(second) == address(d.records)
     # A capsule nobody consumes releases its stream when Python frees it.
     capsule = d.__arrow_c_stream__()
     del capsule
