@@ -316,7 +316,7 @@ impl App {
             run: run.clone(),
         });
         self.say(format!(
-            "pinned {label}: drawn dimmed, kept through edits (o clears)"
+            "pinned {label}: dimmed, kept through edits (o clears)"
         ));
     }
 

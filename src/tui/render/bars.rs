@@ -108,7 +108,7 @@ fn title_line(app: &App, look: Look, detail: u8) -> Line<'static> {
 }
 
 /// Always at the right end of the status bar, whatever else it says.
-const ALWAYS: &str = "? help · q quit ";
+const ALWAYS: &str = " ? help · q quit ";
 
 pub fn status(frame: &mut Frame, area: Rect, app: &App, look: Look) {
     let always = look.t(ALWAYS).into_owned();
@@ -162,6 +162,7 @@ fn key_bar(app: &App, look: Look, room: usize) -> String {
             "Space play",
             "o pin",
             "w sweep",
+            "d disperse",
             "u undo",
             "r root",
             "m model",
