@@ -11,8 +11,8 @@ use pyo3::sync::PyOnceLock;
 use pyo3::types::PyCapsule;
 use std::time::Instant;
 use tumble_core::dispersion::records::Meta;
-use tumble_core::dispersion::summary::{RunStats, ShardInfo};
-use tumble_core::dispersion::{self, Accumulator, DispersionError, Header, Plan, Shard, Summary};
+use tumble_core::dispersion::summary::RunStats;
+use tumble_core::dispersion::{self, Accumulator, DispersionError, Job, Plan, Shard, Summary};
 use tumble_core::preset;
 use tumble_core::sweep::Control;
 
@@ -21,31 +21,6 @@ fn mc_error(e: DispersionError) -> PyErr {
     match e {
         DispersionError::Cancelled => PyKeyboardInterrupt::new_err(""),
         other => errors::input(other),
-    }
-}
-
-/// What names the run in its summary, as `tumble mc` builds it.
-fn header(preset: &str, plan: &Plan, samples: u64, shard: Shard) -> Header {
-    let info = (shard.count > 1).then(|| ShardInfo {
-        block: shard.label(),
-        first_sample: shard.block(samples).start,
-        run_samples: samples,
-    });
-    Header::new(preset, plan.seed, info, &plan.spec)
-}
-
-/// What the Parquet record file of the same run carries in its key-value metadata.
-fn meta(preset: &str, plan: &Plan, samples: u64, shard: Shard, header: &Header) -> Meta {
-    Meta {
-        preset: preset.to_string(),
-        inputs: preset::to_toml(&plan.base),
-        dispersed: header.dispersed.to_string(),
-        seed: plan.seed,
-        samples,
-        shard,
-        // The package's version, kept the binary's: the records tests compare the two.
-        version: env!("CARGO_PKG_VERSION").to_string(),
-        keys: plan.spec.names(),
     }
 }
 
@@ -129,10 +104,17 @@ pub fn mc(
     let set = convert::assignments(set)?;
     let disperse = convert::distributions(disperse)?;
     let setup = dispersion::setup(&preset, &set, &disperse, samples, seed).map_err(mc_error)?;
-    let (plan, samples) = (setup.plan, setup.samples);
-    let header = header(&preset, &plan, samples, shard);
-    let meta = meta(&preset, &plan, samples, shard, &header);
-    let range = shard.block(samples);
+    let job = Job {
+        preset,
+        plan: setup.plan,
+        samples: setup.samples,
+        shard,
+    };
+    let header = job.header();
+    // The package's version, kept the binary's: the records tests compare the two.
+    let meta = job.meta(&header, env!("CARGO_PKG_VERSION"));
+    let range = shard.block(job.samples);
+    let plan = job.plan;
     let (accumulator, batch, wall) = wait::off_gil(py, move |cancel| {
         let control = Control {
             cancel,

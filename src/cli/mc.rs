@@ -2,10 +2,10 @@
 //! (`--shard K/N`), with per-sample records streamed to a file and a summary printed; and
 //! `tumble mc merge`, which checks and combines the record files of a sharded run.
 
-use super::mc_exec::{Execution, execute};
+use super::mc_exec::execute;
 use super::{CliError, emit};
 use std::path::PathBuf;
-use tumble_core::dispersion::{self, DispersionError, Shard};
+use tumble_core::dispersion::{self, DispersionError, Job, Shard};
 use tumble_core::preset;
 
 #[derive(Debug, Clone, clap::Args)]
@@ -137,13 +137,13 @@ pub fn run(args: McArgs) -> Result<(), CliError> {
         args.seed,
     )
     .map_err(mc_error)?;
-    let execution = Execution {
+    let job = Job {
         preset: args.preset.clone(),
         plan: setup.plan,
         samples: setup.samples,
         shard,
     };
-    let done = execute(&execution, args.output.out.as_deref(), args.output.force)?;
+    let done = execute(&job, args.output.out.as_deref(), args.output.force)?;
     finish(&done, &args.output)
 }
 

@@ -9,47 +9,15 @@ use std::path::Path;
 use std::sync::atomic::AtomicBool;
 use std::sync::mpsc;
 use std::time::Instant;
-use tumble_core::dispersion::records::{self, Meta, RecordWriter};
-use tumble_core::dispersion::summary::{RunStats, ShardInfo};
-use tumble_core::dispersion::{Accumulator, Header, Outcome, Plan, Shard, Summary};
+use tumble_core::dispersion::records::{self, RecordWriter};
+use tumble_core::dispersion::summary::RunStats;
+use tumble_core::dispersion::{Accumulator, Job, Outcome, Summary};
 use tumble_core::sweep::Control;
-
-/// What to run.
-pub struct Execution {
-    pub preset: String,
-    pub plan: Plan,
-    pub samples: u64,
-    pub shard: Shard,
-}
 
 /// A finished run: its summary and what the table and plots draw from.
 pub struct Done {
     pub summary: Summary,
     pub accumulator: Accumulator,
-}
-
-impl Execution {
-    pub fn header(&self) -> Header {
-        let shard = (self.shard.count > 1).then(|| ShardInfo {
-            block: self.shard.label(),
-            first_sample: self.shard.block(self.samples).start,
-            run_samples: self.samples,
-        });
-        Header::new(&self.preset, self.plan.seed, shard, &self.plan.spec)
-    }
-
-    pub fn meta(&self, header: &Header) -> Meta {
-        Meta {
-            preset: self.preset.clone(),
-            inputs: tumble_core::preset::to_toml(&self.plan.base),
-            dispersed: header.dispersed.to_string(),
-            seed: self.plan.seed,
-            samples: self.samples,
-            shard: self.shard,
-            version: env!("CARGO_PKG_VERSION").to_string(),
-            keys: self.plan.spec.names(),
-        }
-    }
 }
 
 /// A progress bar with samples per second and the time left, on a terminal only.
@@ -133,9 +101,9 @@ pub fn stream_to(
 }
 
 /// Runs the block, writing records to `out` whole or not at all.
-pub fn execute(run: &Execution, out: Option<&Path>, force: bool) -> Result<Done, CliError> {
+pub fn execute(run: &Job, out: Option<&Path>, force: bool) -> Result<Done, CliError> {
     let header = run.header();
-    let meta = run.meta(&header);
+    let meta = run.meta(&header, env!("CARGO_PKG_VERSION"));
     let range = run.shard.block(run.samples);
     let bar = progress(range.end - range.start);
     // A signal ends the process through `cli::interrupt`, which removes the unfinished file.

@@ -11,6 +11,7 @@ pub mod binomial;
 pub mod dist;
 mod error;
 pub mod histogram;
+mod job;
 pub mod merge;
 pub mod ordered;
 pub mod outcome;
@@ -23,6 +24,7 @@ pub mod stream;
 pub mod summary;
 
 pub use error::DispersionError;
+pub use job::Job;
 pub use outcome::Outcome;
 pub use runner::{Plan, run_block};
 pub use shard::Shard;
