@@ -125,6 +125,8 @@ pub struct App {
     pub help_scroll: u16,
     /// How many of the summary's rows a short pane scrolls past (`<` `>`).
     pub summary_scroll: u16,
+    /// The most the last frame's summary could scroll: the drawing sets it, `<` `>` obey it.
+    pub summary_scroll_limit: std::cell::Cell<u16>,
     pub overlay: Overlay,
     pub generation: u64,
     pub solving: bool,
@@ -156,6 +158,7 @@ impl App {
             mode: Mode::Normal,
             help_scroll: 0,
             summary_scroll: 0,
+            summary_scroll_limit: std::cell::Cell::new(0),
             overlay: Overlay::Single,
             generation: 0,
             solving: false,

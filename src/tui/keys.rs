@@ -131,9 +131,10 @@ fn sweep_view(app: &mut App, code: KeyCode) {
     }
 }
 
-/// The rendering stops at the last row; this keeps the count short of the rows there are.
+/// Within what the summary on screen can scroll, so that `<` acts at once after `>` went
+/// to the end.
 fn scroll_summary(app: &mut App, by: i32) {
-    let last = super::render::SUMMARY_ROWS.saturating_sub(1) as i32;
+    let last = i32::from(app.summary_scroll_limit.get());
     app.summary_scroll = (i32::from(app.summary_scroll) + by).clamp(0, last) as u16;
 }
 

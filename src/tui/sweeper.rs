@@ -10,7 +10,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::Sender;
 use std::time::{Duration, Instant};
 use tumble_core::model::Inputs;
-use tumble_core::sim::Run;
+use tumble_core::sim::{Keep, Run};
 
 /// The runs of one sweep, one per value, in the order of the values.
 #[derive(Debug, Clone)]
@@ -42,7 +42,11 @@ pub fn sweep_job(
         .par_iter()
         .enumerate()
         .map(|(i, inputs)| {
-            let outcome = catch_unwind(AssertUnwindSafe(|| tumble_core::run(inputs, &job.cancel)));
+            // The rows draw curves only (picking one solves again): a figure's worth each.
+            let points = Keep::AtMost(super::render::CURVE_POINTS);
+            let outcome = catch_unwind(AssertUnwindSafe(|| {
+                tumble_core::run_keeping(inputs, &job.cancel, points)
+            }));
             let row = match outcome {
                 Ok(r) => r.map_err(|e| e.to_string()),
                 Err(payload) => Err(format!("the solver panicked: {}", panic_text(&*payload))),

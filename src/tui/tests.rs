@@ -838,6 +838,10 @@ fn a_short_summary_scrolls_and_says_which_rows_it_shows() {
     let text = screen(&app, 80, 24);
     assert!(text.contains("… rows 10–13 of 13"), "{text}");
     assert!(text.contains("ε-bar small-angle"), "{text}");
+    // One step back from the end shows at once: the scroll never runs past what is drawn.
+    press(&mut app, ",");
+    let text = screen(&app, 80, 24);
+    assert!(text.contains("… rows 9–12 of 13"), "{text}");
     press(&mut app, &",".repeat(20));
     assert!(screen(&app, 80, 24).contains("… rows 1–4 of 13"));
     // A window tall enough shows every row and no note.

@@ -104,9 +104,11 @@ pub trait Formulation: OdeSystem<6> {
     fn body(&self) -> &Body;
     /// What `events()[index]` means.
     fn event_kind(&self, index: usize) -> Option<EventKind>;
-    /// Called on each sample as it is recorded, in time order, with the one before it and
-    /// before any analysis (a model whose γ comes from atan2 makes it continuous here).
-    /// `sample` and this must depend on (t, y) and the samples only, never on state the
-    /// system switches during a run: the recorder samples from a copy made at the start.
-    fn continue_sample(&self, _sample: &mut Sample, _previous: Option<&Sample>) {}
+    /// The sample at (t, y) that follows `previous` in time: a model whose γ comes from
+    /// atan2 takes the branch nearest the previous γ here, so that γ and α are continuous.
+    /// Like `sample` it must depend on its arguments only, never on state the system
+    /// switches during a run: the recorder samples from a copy made at the start.
+    fn sample_after(&self, t: f64, y: &State6, _previous: Option<&Sample>) -> Sample {
+        self.sample(t, y)
+    }
 }

@@ -99,12 +99,18 @@ impl Planar {
 
     /// The local quantities, with the drag's branch the integration is on (for the
     /// right-hand side and events) or, with `on_branch` false, the plain coefficients (for
-    /// samples, taken after the run).
+    /// samples).
     #[inline]
     fn local_on(&self, y: &State6, on_branch: bool) -> Local {
+        self.local_near(y, self.gamma_ref, on_branch)
+    }
+
+    /// [`Self::local_on`] with atan2's branch taken within π of `gamma_ref`.
+    #[inline]
+    fn local_near(&self, y: &State6, gamma_ref: f64, on_branch: bool) -> Local {
         let vx = y[U] - self.wind.speed(y[Z]);
         let vz = y[W];
-        let gamma = nearest_branch(vz.atan2(vx), self.gamma_ref);
+        let gamma = nearest_branch(vz.atan2(vx), gamma_ref);
         let alpha = y[THETA] - gamma;
         Local {
             vx,
@@ -202,7 +208,12 @@ impl Formulation for Planar {
     }
 
     fn sample(&self, t: f64, y: &State6) -> Sample {
-        let l = self.local_on(y, false);
+        self.sample_after(t, y, None)
+    }
+
+    /// γ continuous from γ₀ (atan2 gives it modulo a turn), and α, α̇ and α̈ on that branch.
+    fn sample_after(&self, t: f64, y: &State6, previous: Option<&Sample>) -> Sample {
+        let l = self.local_near(y, previous.map_or(self.gamma0, |p| p.gamma), false);
         Sample {
             t,
             alpha: l.alpha,
@@ -223,13 +234,6 @@ impl Formulation for Planar {
 
     fn event_kind(&self, index: usize) -> Option<EventKind> {
         self.events.kind(index)
-    }
-
-    /// γ continuous from γ₀ (atan2 gives it modulo a turn), and α = θ − γ with it.
-    fn continue_sample(&self, s: &mut Sample, previous: Option<&Sample>) {
-        let theta = s.alpha + s.gamma;
-        s.gamma = nearest_branch(s.gamma, previous.map_or(self.gamma0, |p| p.gamma));
-        s.alpha = theta - s.gamma;
     }
 }
 

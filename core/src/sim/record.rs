@@ -75,9 +75,8 @@ impl<F: Formulation> Recorder<F> {
 
     /// Events are kept whatever `keep` says.
     fn record(&mut self, t: f64, y: &State6, kind: PointKind, keep: bool) {
-        let mut s = self.sampler.sample(t, y);
         let previous = self.previous.map(|(p, _, _)| p);
-        self.sampler.continue_sample(&mut s, previous.as_ref());
+        let s = self.sampler.sample_after(t, y, previous.as_ref());
         let kind = if previous.is_none() && self.lands_at_start {
             PointKind::Impact
         } else {

@@ -9,7 +9,7 @@
 //! formula for every run of that formulation.
 
 use crate::model::{Inputs, ModelKind};
-use crate::sim::STEP_BUDGET;
+use crate::sim::{Keep, STEP_BUDGET};
 use crate::solver::SolveError;
 use rayon::prelude::*;
 use std::sync::atomic::AtomicBool;
@@ -52,19 +52,17 @@ pub fn may_be_large(runs: usize) -> bool {
 pub fn probed_steps(inputs: &Inputs) -> Option<f64> {
     let never = AtomicBool::new(false);
     let budget = STEP_BUDGET as f64;
-    match crate::run_with_step_budget(inputs, &never, PROBE_STEPS) {
+    let valid = crate::preset::validate(inputs).ok()?;
+    // Only the step count is read: the probe keeps none of its grid.
+    match crate::sim::run_with(valid, &never, PROBE_STEPS, Keep::Events) {
         Ok(run) => {
             let s = &run.summary.stats;
             Some((s.steps_accepted + s.steps_rejected) as f64)
         }
-        Err(crate::RunError::Solve(SolveError::StepBudget { t, steps })) => {
-            let rate = steps as f64 / t;
-            Some(if t > 0.0 {
-                (rate * inputs.run.duration_s).min(budget)
-            } else {
-                budget
-            })
+        Err(SolveError::StepBudget { t, steps }) if t > 0.0 => {
+            Some((steps as f64 / t * inputs.run.duration_s).min(budget))
         }
+        Err(SolveError::StepBudget { .. }) => Some(budget),
         Err(_) => None,
     }
 }

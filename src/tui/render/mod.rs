@@ -8,6 +8,7 @@ mod layout;
 pub mod look;
 mod params;
 mod plot;
+pub use plot::MAX_POINTS as CURVE_POINTS;
 mod popup;
 mod summary;
 mod sweep;
@@ -19,7 +20,6 @@ use ratatui::Frame;
 use ratatui::layout::Rect;
 use ratatui::style::{Color, Style};
 use ratatui::widgets::{Paragraph, Wrap};
-pub use summary::ROWS as SUMMARY_ROWS;
 
 pub fn draw(frame: &mut Frame, app: &App) {
     let look = Look {

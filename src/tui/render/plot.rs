@@ -149,7 +149,7 @@ fn shortest_fitting(title: &str, fits: impl Fn(&str) -> bool) -> Option<String> 
 /// The smallest and largest of `values`, widened when they coincide.
 /// Most points one curve draws: far more than a Braille canvas has columns, and few enough
 /// that a run with a million samples still redraws at animation speed.
-const MAX_POINTS: usize = 2000;
+pub const MAX_POINTS: usize = 2000;
 
 /// Evenly spaced samples of a curve, at most `MAX_POINTS`, always ending with the last.
 pub fn thin(samples: &[Sample]) -> impl Iterator<Item = &Sample> {

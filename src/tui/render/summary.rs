@@ -30,8 +30,6 @@ const LABELS: [&str; 13] = [
     "small-angle case",
     "ε̄ small-angle",
 ];
-/// Rows of the summary, for the keys that scroll it.
-pub const ROWS: usize = LABELS.len();
 const LABEL_WIDTH: u16 = 18;
 /// Room for the widest value (`0.014…0.119`, `FRM->OM 123s`).
 const VALUE_WIDTH: u16 = 13;
@@ -265,7 +263,9 @@ pub fn render(frame: &mut Frame, area: Rect, app: &App, look: Look) {
     } else {
         LABELS.len()
     };
-    let first = usize::from(app.summary_scroll).min(LABELS.len() - shown_rows);
+    let limit = LABELS.len() - shown_rows;
+    app.summary_scroll_limit.set(limit as u16);
+    let first = usize::from(app.summary_scroll).min(limit);
     let rows: Vec<Row> = LABELS
         .iter()
         .enumerate()
