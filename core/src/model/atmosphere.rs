@@ -174,7 +174,7 @@ mod tests {
 
     /// The table against the layers' formula every 1.7 m (so off the knots) from 0 to 86 km,
     /// through every layer base. A cubic Hermite interpolant errs by at most
-    /// (spacing)⁴/384 · max|ρ|, and ρ ≈ ρ/H⁴ with a scale height H ≥ 5.4 km: 1.9e-11.
+    /// (spacing)⁴/384 · max|ρ⁗|, and ρ⁗ ≈ ρ/H⁴ with a scale height H ≥ 5.4 km: 1.9e-11.
     #[test]
     fn lower_table_is_the_layer_formula_to_2e_11() {
         let mut worst: f64 = 0.0;

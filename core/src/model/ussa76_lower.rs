@@ -1,9 +1,9 @@
 //! The seven-layer density as a cubic Hermite table in geopotential altitude: the equations of
 //! motion ask for the density at every right-hand-side evaluation, and the layers' power law
-//! (`powf`) was a third of a dispersion run's time. Knots every 50 m include every layer
+//! (`powf`) was a quarter of a dispersion run's time. Knots every 50 m include every layer
 //! base (all multiples of 50 m), so each interval lies in one layer, where ρ(h) is smooth;
 //! with the exact value and slope at both ends the table is within 2e-11 of the formula
-//! (tests/atmosphere.rs), far inside any solver tolerance.
+//! (`atmosphere::tests`), far inside any solver tolerance.
 
 /// Knot spacing in geopotential altitude, m.
 const SPACING: f64 = 50.0;
