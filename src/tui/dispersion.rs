@@ -47,10 +47,8 @@ pub fn default_spread() -> BTreeMap<String, RawDist> {
 /// resolved against `inputs` (the current values, after edits). True when from the table.
 pub fn plan(source: &str, inputs: &Inputs, cap: u64) -> Result<(Plan, u64, bool), String> {
     let text = preset::load_text(source).map_err(|e| e.to_string())?;
-    let (_, table_text) = preset::sections::split_dispersion(&text);
-    let table = spec::parse_table(&table_text, source).map_err(|e| e.to_string())?;
-    let from_table = table.as_ref().is_some_and(|t| !t.inputs.is_empty());
-    let table = table.unwrap_or_default();
+    let table = tumble_core::dispersion::table_in(&text, source).map_err(|e| e.to_string())?;
+    let from_table = !table.inputs.is_empty();
     let raw = if from_table {
         table.inputs
     } else {

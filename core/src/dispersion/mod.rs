@@ -54,8 +54,7 @@ pub fn setup(
     let text = preset::load_text(preset_name)?;
     let mut base: Inputs = preset::parse(&text, preset_name)?;
     preset::apply_overrides(&mut base, set)?;
-    let (_, table_text) = preset::sections::split_dispersion(&text);
-    let table = spec::parse_table(&table_text, preset_name)?.unwrap_or_default();
+    let table = table_in(&text, preset_name)?;
     let mut raw: BTreeMap<String, RawDist> = table.inputs;
     for arg in disperse {
         let (key, dist) = spec::parse_disperse(arg)?;
@@ -76,4 +75,11 @@ pub fn setup(
         },
         samples,
     })
+}
+
+/// The `[dispersion]` table of a preset's text (empty where it has none); `name` names the
+/// preset in messages.
+pub fn table_in(text: &str, name: &str) -> Result<RawTable, DispersionError> {
+    let (_, table_text) = preset::sections::split_dispersion(text);
+    Ok(spec::parse_table(&table_text, name)?.unwrap_or_default())
 }
