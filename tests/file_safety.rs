@@ -7,6 +7,9 @@ use std::path::Path;
 use std::process::{Command, Output};
 use std::time::{Duration, Instant};
 
+mod common;
+use common::temporaries::temporaries;
+
 fn tumble(args: &[&str], dir: &Path) -> Output {
     Command::new(env!("CARGO_BIN_EXE_tumble"))
         .args(args)
@@ -17,25 +20,6 @@ fn tumble(args: &[&str], dir: &Path) -> Output {
 
 fn stderr(out: &Output) -> String {
     String::from_utf8_lossy(&out.stderr).into_owned()
-}
-
-/// The names in `dir` that look like a temporary file.
-fn temporaries(dir: &Path) -> Vec<String> {
-    temporaries_larger_than(dir, 0).0
-}
-
-/// The temporary files in `dir`, and whether one has more than `bytes` in it.
-fn temporaries_larger_than(dir: &Path, bytes: u64) -> (Vec<String>, bool) {
-    let mut names = Vec::new();
-    let mut large = false;
-    for entry in fs::read_dir(dir).unwrap().flatten() {
-        let name = entry.file_name().to_string_lossy().into_owned();
-        if name.contains("tmp") {
-            large |= entry.metadata().is_ok_and(|m| m.len() > bytes);
-            names.push(name);
-        }
-    }
-    (names, large)
 }
 
 #[test]

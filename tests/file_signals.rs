@@ -6,9 +6,11 @@
 
 use libtest_mimic::{Arguments, Completion, Failed, Trial};
 use std::fs;
-use std::path::Path;
 use std::process::{Command, ExitCode, Stdio};
 use std::time::Duration;
+
+mod common;
+use common::temporaries::{temporaries, temporaries_larger_than};
 
 fn main() -> ExitCode {
     let trials = vec![Trial::ignorable_test(
@@ -16,25 +18,6 @@ fn main() -> ExitCode {
         sigterm_during_a_large_write_leaves_no_temporary_file,
     )];
     libtest_mimic::run(&Arguments::from_args(), trials).exit_code()
-}
-
-/// The names in `dir` that look like a temporary file.
-fn temporaries(dir: &Path) -> Vec<String> {
-    temporaries_larger_than(dir, 0).0
-}
-
-/// The temporary files in `dir`, and whether one has more than `bytes` in it.
-fn temporaries_larger_than(dir: &Path, bytes: u64) -> (Vec<String>, bool) {
-    let mut names = Vec::new();
-    let mut large = false;
-    for entry in fs::read_dir(dir).unwrap().flatten() {
-        let name = entry.file_name().to_string_lossy().into_owned();
-        if name.contains("tmp") {
-            large |= entry.metadata().is_ok_and(|m| m.len() > bytes);
-            names.push(name);
-        }
-    }
-    (names, large)
 }
 
 fn sigterm_during_a_large_write_leaves_no_temporary_file() -> Result<Completion, Failed> {

@@ -3,6 +3,7 @@
 
 pub mod binary;
 pub mod reference_cases;
+pub mod temporaries;
 
 use std::sync::atomic::AtomicBool;
 use tumble_core::model::Inputs;
