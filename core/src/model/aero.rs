@@ -1,5 +1,6 @@
 //! Aerodynamic coefficients as functions of the angle of attack (docs/model.md, "Aerodynamic coefficients").
 
+use super::near_angle::NearAngle;
 use super::table::Table;
 use crate::solver::sign;
 use serde::{Deserialize, Serialize};
@@ -70,11 +71,12 @@ impl Aero {
     /// The coefficients with |sin α| taken as `sin_sign`·sin α, where `sin_sign` is the sign
     /// of sin α on the current stretch: equal to [`Aero::at`] there, and continued smoothly
     /// past α = 0° or 180°, where the wake drag has a kink that the solver meets as an event.
+    /// `near` is an angle close to α, for its sine and cosine.
     #[inline]
-    pub fn at_on_branch(&self, alpha: f64, sin_sign: f64) -> Coefficients {
+    pub fn at_on_branch(&self, alpha: f64, near: &NearAngle, sin_sign: f64) -> Coefficients {
         match self.kind {
             AeroKind::FullCircle => {
-                let (s, c) = libm::sincos(alpha);
+                let (s, c) = near.sin_cos(alpha);
                 self.full_circle(s, c, sin_sign * s)
             }
             AeroKind::SmallAngle => self.small_angle(alpha),

@@ -6,6 +6,7 @@
 use super::aero::Aero;
 use super::atmosphere::G0;
 use super::formulation::{EventKind, Sample, State6};
+use super::near_angle::NearAngle;
 
 /// Where the free-fall frame starts.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -15,6 +16,14 @@ pub struct FreeFall {
 }
 
 /// The state's layout in the free-fall frame.
+/// α and γ of the last accepted state: the right-hand side's sines and cosines are taken
+/// near them (see `NearAngle`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Near {
+    pub alpha: NearAngle,
+    pub gamma: NearAngle,
+}
+
 const ALPHA: usize = 0;
 const ALPHA_RATE: usize = 1;
 const GAMMA: usize = 3;
@@ -34,10 +43,18 @@ impl FreeFall {
         State6::from([alpha, alpha_rate, third, gamma, 0.0, 0.0])
     }
 
-    /// α̇, ẋ, ż: the kinematic rows of the right-hand side.
+    /// α and γ of `y` as references for the sines and cosines of the next step's stages.
+    pub fn near(y: &State6) -> Near {
+        Near {
+            alpha: NearAngle::new(y[ALPHA]),
+            gamma: NearAngle::new(y[GAMMA]),
+        }
+    }
+
+    /// α̇, ẋ, ż: the kinematic rows of the right-hand side; `near` is an angle close to γ.
     #[inline]
-    pub fn kinematics(&self, y: &State6, speed: f64) -> (f64, f64, f64) {
-        let (sg, cg) = libm::sincos(y[GAMMA]);
+    pub fn kinematics(&self, y: &State6, speed: f64, near: &NearAngle) -> (f64, f64, f64) {
+        let (sg, cg) = near.sin_cos(y[GAMMA]);
         (y[ALPHA_RATE], speed * cg, speed * sg)
     }
 

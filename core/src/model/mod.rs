@@ -1,8 +1,9 @@
 //! The physics of docs/model.md, "Inputs" to "Equations of motion": inputs, coefficients, atmosphere and the formulations.
 //!
-//! The equations of motion take their sines and cosines from `libm::sincos` (a port of musl's):
-//! a dispersion run spends a third of its time there, and it costs about a third fewer
-//! instructions than the platform's `sin_cos`, with the same bits on every platform.
+//! The equations of motion take their sines and cosines from `libm::sincos` (a port of musl's,
+//! a third fewer instructions than the platform's `sin_cos` and the same bits everywhere), and
+//! the right-hand side takes them near the last accepted step's α and γ by angle addition
+//! ([`near_angle`]): these were a third of a dispersion run's time.
 
 pub mod aero;
 pub mod atmosphere;
@@ -11,6 +12,7 @@ pub mod direct;
 pub mod formulation;
 pub mod free_fall;
 pub mod inputs;
+pub mod near_angle;
 pub mod planar;
 pub mod reduced;
 pub mod table;

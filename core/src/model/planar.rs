@@ -6,6 +6,7 @@ use super::aero::{Coefficients, initial_sin_sign, sin_sign_after_moment_zero};
 use super::atmosphere::G0;
 use super::body::Body;
 use super::formulation::{EventKind, Events, Formulation, Sample, State6, standard_events};
+use super::near_angle::NearAngle;
 use super::wind::Wind;
 use crate::solver::{EventSpec, OdeSystem};
 use std::f64::consts::{PI, TAU};
@@ -29,6 +30,8 @@ pub struct Planar {
     /// γ at the end of the last accepted step: the right-hand side takes atan2's branch
     /// within π of it, so that α is continuous for coefficients that are not periodic.
     gamma_ref: f64,
+    /// α at the end of the last accepted step, for the stages' sin α and cos α.
+    alpha_near: NearAngle,
     /// γ₀ as given: the time series is unwrapped from it.
     gamma0: f64,
     y0: State6,
@@ -81,6 +84,7 @@ impl Planar {
             events: standard_events(stop_at_ground),
             sin_sign: initial_sin_sign(alpha, alpha_rate),
             gamma_ref: gamma,
+            alpha_near: NearAngle::new(y[THETA] - gamma),
             gamma0: gamma,
             y0: y,
             moment_per_inertia: body.q(1.0, 1.0),
@@ -120,7 +124,9 @@ impl Planar {
             alpha,
             rho: self.body.density(y[Z]),
             coefficients: if on_branch {
-                self.body.aero.at_on_branch(alpha, self.sin_sign)
+                self.body
+                    .aero
+                    .at_on_branch(alpha, &self.alpha_near, self.sin_sign)
             } else {
                 self.body.aero.at(alpha)
             },
@@ -198,7 +204,9 @@ impl OdeSystem<6> for Planar {
     }
 
     fn accepted(&mut self, _t: f64, y: &State6) {
-        self.gamma_ref = self.local(y).gamma;
+        let l = self.local(y);
+        self.gamma_ref = l.gamma;
+        self.alpha_near = NearAngle::new(l.alpha);
     }
 }
 
