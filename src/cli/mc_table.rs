@@ -64,7 +64,6 @@ fn histogram(out: &mut String, acc: &Accumulator) {
     let Some(h) = Histogram::impact_x(acc, BINS) else {
         return;
     };
-    let most = h.most();
     let legend: Vec<String> = KINDS
         .iter()
         .zip(MARKS)
@@ -74,8 +73,7 @@ fn histogram(out: &mut String, acc: &Accumulator) {
     for (b, c) in h.counts.iter().enumerate() {
         let total: u64 = c.iter().sum();
         let mut bar = String::new();
-        for (m, &n) in c.iter().enumerate() {
-            let len = (n as f64 / most as f64 * BAR as f64).round() as usize;
+        for (m, len) in h.bar(b, BAR).into_iter().enumerate() {
             bar.extend(std::iter::repeat_n(MARKS[m], len));
         }
         let _ = writeln!(out, "  {:>12} │{bar} {total}", num(Some(h.start(b))));

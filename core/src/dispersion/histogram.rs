@@ -47,6 +47,19 @@ impl Histogram {
         self.lo + b as f64 * self.width
     }
 
+    /// How many characters of a bar of at most `room` each mode of bin `b` takes, the fullest
+    /// bin filling `room`; rounded where the shares add up, so no bar outgrows its room.
+    pub fn bar(&self, b: usize, room: usize) -> [usize; 5] {
+        let most = self.most() as f64;
+        let end = |upto: u64| (upto as f64 / most * room as f64).round() as usize;
+        let mut upto = 0;
+        self.counts[b].map(|n| {
+            let len = end(upto + n) - end(upto);
+            upto += n;
+            len
+        })
+    }
+
     /// The count of the fullest bin (at least 1, to divide by).
     pub fn most(&self) -> u64 {
         self.counts
@@ -113,5 +126,23 @@ mod tests {
         acc.add(&landed(1, ModeKind::FullRevolution, 3.0));
         let h = Histogram::impact_x(&acc, 8).unwrap();
         assert_eq!((h.width, h.counts), (0.0, vec![[0, 2, 0, 0, 0]]));
+    }
+
+    /// Three modes of one each in a bin of three, on a room of 10: rounding each share alone
+    /// gives 3 + 3 + 3, or 4 + 4 + 4 on a room of 11 (one too many); the cumulative rounding
+    /// keeps the bar at its room.
+    #[test]
+    fn a_bar_split_by_mode_never_outgrows_its_room() {
+        let h = Histogram {
+            lo: 0.0,
+            width: 1.0,
+            counts: vec![[1, 1, 1, 0, 0], [0, 1, 0, 0, 0]],
+        };
+        for room in 0..40 {
+            let full: usize = h.bar(0, room).iter().sum();
+            assert_eq!(full, room, "room {room}: {:?}", h.bar(0, room));
+            assert!(h.bar(1, room).iter().sum::<usize>() <= room);
+        }
+        assert_eq!(h.bar(0, 11), [4, 3, 4, 0, 0]);
     }
 }

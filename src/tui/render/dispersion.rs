@@ -238,18 +238,12 @@ fn histogram(frame: &mut Frame, area: Rect, view: &DispersionView, look: Look) {
     );
     let labels: Vec<String> = (0..h.counts.len()).map(|b| compact(h.start(b))).collect();
     let label_width = labels.iter().map(String::len).max().unwrap_or(0);
-    let most = h.most();
-    let count_width = most.to_string().len();
+    let count_width = h.most().to_string().len();
     let bar_room = usize::from(area.width).saturating_sub(label_width + count_width + 3);
     let mut lines = vec![Line::from(legend)];
-    for (c, label) in h.counts.iter().zip(&labels) {
+    for (b, (c, label)) in h.counts.iter().zip(&labels).enumerate() {
         let mut spans = vec![Span::raw(format!("{label:>label_width$} ")), Span::raw("│")];
-        // Rounded where the shares add up, so the bar never outgrows its room.
-        let end = |upto: u64| (upto as f64 / most as f64 * bar_room as f64).round() as usize;
-        let mut upto = 0;
-        for (m, &n) in c.iter().enumerate() {
-            let len = end(upto + n) - end(upto);
-            upto += n;
+        for (m, len) in h.bar(b, bar_room).into_iter().enumerate() {
             let (ch, style) = mark(m, look);
             spans.push(Span::styled(ch.to_string().repeat(len), style));
         }
