@@ -8,19 +8,16 @@
    `--format json` (target: within 10 %). Best of several tries of each.
 """
 
-import os
-import pathlib
 import resource
 import subprocess
 import sys
 import time
 
 import tumble
+from bench_timing import default_binary, least_interleaved
 from tumble import _tumble
 
-root = pathlib.Path(__file__).resolve().parents[1]
-binary = sys.argv[1] if len(sys.argv) > 1 else os.environ.get(
-    "TUMBLE_BIN", str(pathlib.Path(os.environ.get("CARGO_TARGET_DIR", root / "target")) / "release" / "tumble"))
+binary = sys.argv[1] if len(sys.argv) > 1 else default_binary()
 
 
 def best(f, tries):
@@ -59,29 +56,12 @@ cmd = [binary, "sweep", "ariane5-frm", "--param", "initial.alpha_deg", "--range"
        "--format", "json"]
 
 
-def cpu(who):
-    r = resource.getrusage(who)
-    return r.ru_utime + r.ru_stime
-
-
-def measure(f, who):
-    """(wall, CPU) seconds of one call; CPU counts every thread, and no waiting for a core."""
-    c, w = cpu(who), time.perf_counter()
-    f()
-    return time.perf_counter() - w, cpu(who) - c
-
-
 kinds = {
     "binary": (lambda: subprocess.run(cmd, check=True, capture_output=True), resource.RUSAGE_CHILDREN),
     "tumble.sweep": (lambda: tumble.sweep("ariane5-frm", **args), resource.RUSAGE_SELF),
     "with .rows": (lambda: tumble.sweep("ariane5-frm", **args).rows, resource.RUSAGE_SELF),
 }
-times = {k: [] for k in kinds}
-for _ in range(15):  # interleaved, so each sees the same load
-    for k, (f, who) in kinds.items():
-        times[k].append(measure(f, who))
-wall = {k: min(t[0] for t in v) for k, v in times.items()}
-cpus = {k: min(t[1] for t in v) for k, v in times.items()}
+wall, cpus = least_interleaved(kinds, 15)
 print("1000-run sweep, least of 15 (wall; CPU):")
 for k in kinds:
     print(f"  {k}: {wall[k] * 1e3:.1f} ms ({(wall[k] / wall['binary'] - 1) * 100:+.1f} %); "

@@ -9,39 +9,25 @@ into a pyarrow.Table. Wall and CPU seconds (CPU over every thread; it counts no 
 core, so it is the steadier of the two on a shared machine).
 """
 
-import os
 import pathlib
 import resource
 import subprocess
 import sys
 import tempfile
-import time
 
 import tumble
+from bench_timing import default_binary, least_interleaved
 
 try:
     import pyarrow  # noqa: F401  imported once here, so its import is not timed
 except ImportError:
     sys.exit("bench_mc.py needs pyarrow: pip install pyarrow")
 
-root = pathlib.Path(__file__).resolve().parents[1]
-binary = os.environ.get("TUMBLE_BIN", str(
-    pathlib.Path(os.environ.get("CARGO_TARGET_DIR", root / "target")) / "release" / "tumble"))
+binary = default_binary()
 samples = int(sys.argv[1]) if len(sys.argv) > 1 else 100_000
 tries = int(sys.argv[2]) if len(sys.argv) > 2 else 3
 out = pathlib.Path(tempfile.mkdtemp()) / "records.parquet"
 cmd = [binary, "mc", "ariane5-frm", "--samples", str(samples), "--format", "json"]
-
-
-def cpu(who):
-    r = resource.getrusage(who)
-    return r.ru_utime + r.ru_stime
-
-
-def measure(f, who):
-    c, w = cpu(who), time.perf_counter()
-    f()
-    return time.perf_counter() - w, cpu(who) - c
 
 
 kinds = {
@@ -54,12 +40,7 @@ kinds = {
     "tumble.mc + .records": (lambda: tumble.mc("ariane5-frm", samples=samples).records,
                              resource.RUSAGE_SELF),
 }
-times = {k: [] for k in kinds}
-for _ in range(tries):
-    for k, (f, who) in kinds.items():
-        times[k].append(measure(f, who))
-wall = {k: min(t[0] for t in v) for k, v in times.items()}
-cpus = {k: min(t[1] for t in v) for k, v in times.items()}
+wall, cpus = least_interleaved(kinds, tries)
 base = "binary, --out .parquet"
 print(f"{samples} samples of ariane5-frm, least of {tries} (wall; CPU), against `{base}`:")
 for k in kinds:
