@@ -47,28 +47,10 @@ pub struct Records {
     columns: Vec<Column>,
 }
 
-/// An outcome with every field empty: what `cells` gives for it names each column's kind.
-fn template(keys: usize) -> Outcome {
-    Outcome {
-        sample: 0,
-        drawn: vec![None; keys],
-        mode: None,
-        transition_time_s: None,
-        impact_time_s: None,
-        impact_x_m: None,
-        impact_speed_m_s: None,
-        impact_flight_path_deg: None,
-        impact_energy_j: None,
-        tumbled_before_impact: None,
-        alpha_acc_max_rad_s2: None,
-        error: None,
-        rhs_evals: 0,
-    }
-}
-
 impl Records {
     pub fn new(meta: &Meta) -> Self {
-        let template = template(meta.keys.len());
+        // An outcome with every result empty: what `cells` gives for it names each column's kind.
+        let template = Outcome::empty(0, vec![None; meta.keys.len()]);
         let (columns, fields): (Vec<Column>, Vec<Field>) = column_names(&meta.keys)
             .into_iter()
             .zip(cells(&template))

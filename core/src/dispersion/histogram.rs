@@ -79,10 +79,7 @@ mod tests {
 
     fn landed(sample: u64, mode: ModeKind, x: f64) -> Outcome {
         Outcome {
-            sample,
-            drawn: vec![],
             mode: Some(mode),
-            transition_time_s: None,
             impact_time_s: Some(1.0),
             impact_x_m: Some(x),
             impact_speed_m_s: Some(1.0),
@@ -90,8 +87,7 @@ mod tests {
             impact_energy_j: Some(1.0),
             tumbled_before_impact: Some(false),
             alpha_acc_max_rad_s2: Some(0.0),
-            error: None,
-            rhs_evals: 0,
+            ..Outcome::empty(sample, vec![])
         }
     }
 

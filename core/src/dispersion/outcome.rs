@@ -28,7 +28,8 @@ pub struct Outcome {
 }
 
 impl Outcome {
-    fn failed(sample: u64, drawn: Vec<Option<f64>>, error: String) -> Self {
+    /// Sample `sample` with its drawn values and every result empty.
+    pub fn empty(sample: u64, drawn: Vec<Option<f64>>) -> Self {
         Self {
             sample,
             drawn,
@@ -41,8 +42,15 @@ impl Outcome {
             impact_energy_j: None,
             tumbled_before_impact: None,
             alpha_acc_max_rad_s2: None,
-            error: Some(error),
+            error: None,
             rhs_evals: 0,
+        }
+    }
+
+    fn failed(sample: u64, drawn: Vec<Option<f64>>, error: String) -> Self {
+        Self {
+            error: Some(error),
+            ..Self::empty(sample, drawn)
         }
     }
 
