@@ -10,6 +10,9 @@ use std::os::unix::fs::{MetadataExt, PermissionsExt};
 use std::path::Path;
 use std::process::{Command, ExitCode, Output};
 
+mod common;
+use common::binary::stderr;
+
 /// The uid and gid of `nobody`, who owns nothing here.
 const NOBODY: u32 = 65534;
 
@@ -112,10 +115,6 @@ fn tumble_unprivileged(args: &[&str], dir: &Path) -> Output {
         .current_dir(dir)
         .output()
         .expect("the binary runs")
-}
-
-fn stderr(out: &Output) -> String {
-    String::from_utf8_lossy(&out.stderr).into_owned()
 }
 
 /// A folder every user may enter and read (a temporary folder is private to its maker).

@@ -8,6 +8,7 @@ use std::process::{Command, Output};
 use std::time::{Duration, Instant};
 
 mod common;
+use common::binary::stderr;
 use common::temporaries::temporaries;
 
 fn tumble(args: &[&str], dir: &Path) -> Output {
@@ -16,10 +17,6 @@ fn tumble(args: &[&str], dir: &Path) -> Output {
         .current_dir(dir)
         .output()
         .expect("binary runs")
-}
-
-fn stderr(out: &Output) -> String {
-    String::from_utf8_lossy(&out.stderr).into_owned()
 }
 
 #[test]

@@ -45,18 +45,20 @@ def test_two_threads_solve_in_about_the_time_of_one():
     pytest.fail("two runs at once took ≥ 1.7× one in every try: " + ", ".join(tries))
 
 
+def count_while_alive(worker):
+    """How fast the calling thread counts while `worker` runs: it starts and joins `worker`."""
+    worker.start()
+    start, n = time.perf_counter(), 0
+    while worker.is_alive():
+        n += 1
+    worker.join()
+    return n / (time.perf_counter() - start)
+
+
 def test_python_runs_while_another_thread_solves():
     # Whatever the load on the machine: with the GIL held the main thread would not advance
     # while the solve runs (but for one switch interval, 5 ms); released, it runs about as
     # fast as beside a thread that only sleeps.
-    def count_while_alive(worker):
-        worker.start()
-        start, n = time.perf_counter(), 0
-        while worker.is_alive():
-            n += 1
-        worker.join()
-        return n / (time.perf_counter() - start)
-
     run_slow()
     idle = count_while_alive(threading.Thread(target=time.sleep, args=(0.3,)))
     solving = count_while_alive(threading.Thread(target=run_slow))
@@ -128,14 +130,6 @@ def test_keyboard_interrupt_stops_a_long_dispersion_promptly():
 
 
 def test_python_runs_while_another_thread_runs_a_dispersion():
-    def count_while_alive(worker):
-        worker.start()
-        start, n = time.perf_counter(), 0
-        while worker.is_alive():
-            n += 1
-        worker.join()
-        return n / (time.perf_counter() - start)
-
     done = []
     dispersion = threading.Thread(
         target=lambda: done.append(tumble.mc("ariane5-frm", samples=2000).summary))
