@@ -4,8 +4,8 @@ use super::app::{App, Mode};
 use super::keys::handle;
 use super::sweep::{VALUES, values_around};
 use super::sweeper::{Swept, sweep_job};
-use super::tests::{SOLVE_TIME, key, press, screen, select, solved};
-use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
+use super::tests::{SOLVE_TIME, key, press, retype, screen, select, solved};
+use crossterm::event::KeyCode;
 use tumble_core::preset::fields;
 use tumble_core::sweep::with_value;
 
@@ -329,12 +329,7 @@ fn select_after_esc(app: &mut App, field: &str) {
 fn type_values(app: &mut App, text: &str) {
     press(app, "w");
     assert!(matches!(app.mode, Mode::SweepValues(_)));
-    handle(
-        app,
-        KeyEvent::new(KeyCode::Char('u'), KeyModifiers::CONTROL),
-    );
-    press(app, text);
-    handle(app, key(KeyCode::Enter));
+    retype(app, text);
 }
 
 #[test]

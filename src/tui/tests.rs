@@ -67,6 +67,11 @@ pub(super) fn select(app: &mut App, field: &str) {
 pub(super) fn edit(app: &mut App, field: &str, text: &str) {
     select(app, field);
     handle(app, key(KeyCode::Enter));
+    retype(app, text);
+}
+
+/// Clears the line being edited (Ctrl-U), types `text` and presses Enter.
+pub(super) fn retype(app: &mut App, text: &str) {
     handle(
         app,
         KeyEvent::new(KeyCode::Char('u'), KeyModifiers::CONTROL),
@@ -325,12 +330,7 @@ fn save_writes_a_preset_that_loads_back_and_asks_before_overwriting() {
     edit(&mut app, "initial.alpha_deg", "12");
     let save = |app: &mut App| {
         press(app, "s");
-        handle(
-            app,
-            KeyEvent::new(KeyCode::Char('u'), KeyModifiers::CONTROL),
-        );
-        press(app, &path.display().to_string());
-        handle(app, key(KeyCode::Enter));
+        retype(app, &path.display().to_string());
     };
     save(&mut app);
     let loaded = tumble_core::preset::load(&path.display().to_string()).unwrap();
@@ -362,12 +362,7 @@ fn save_writes_a_preset_that_loads_back_and_asks_before_overwriting() {
 /// Presses `e` and names a file; returns whether it was written.
 fn export_to(app: &mut App, path: &std::path::Path) -> bool {
     press(app, "e");
-    handle(
-        app,
-        KeyEvent::new(KeyCode::Char('u'), KeyModifiers::CONTROL),
-    );
-    press(app, &path.display().to_string());
-    handle(app, key(KeyCode::Enter));
+    retype(app, &path.display().to_string());
     path.exists()
 }
 
