@@ -11,7 +11,6 @@ use pyo3::sync::PyOnceLock;
 use pyo3::types::PyCapsule;
 use std::time::Instant;
 use tumble_core::dispersion::records::Meta;
-use tumble_core::dispersion::summary::RunStats;
 use tumble_core::dispersion::{self, Accumulator, DispersionError, Job, Plan, Shard, Summary};
 use tumble_core::preset;
 use tumble_core::sweep::Control;
@@ -122,11 +121,7 @@ pub fn mc(
         };
         execute(&plan, range, &meta, &control)
     })??;
-    let stats = RunStats {
-        runs_per_s: accumulator.samples as f64 / wall.max(1e-9),
-        rhs_evals: accumulator.rhs_evals,
-        wall_s: wall,
-    };
+    let stats = accumulator.run_stats(wall);
     Ok(Dispersion {
         summary: accumulator.summary(header, stats),
         batch,

@@ -10,7 +10,6 @@ use std::sync::atomic::AtomicBool;
 use std::sync::mpsc;
 use std::time::Instant;
 use tumble_core::dispersion::records::{self, RecordWriter};
-use tumble_core::dispersion::summary::RunStats;
 use tumble_core::dispersion::{Accumulator, Job, Outcome, Summary};
 use tumble_core::sweep::Control;
 
@@ -143,11 +142,7 @@ pub fn execute(run: &Job, out: Option<&Path>, force: bool) -> Result<Done, CliEr
     };
     bar.finish_and_clear();
     let wall = started.elapsed().as_secs_f64();
-    let stats = RunStats {
-        runs_per_s: accumulator.samples as f64 / wall.max(1e-9),
-        rhs_evals: accumulator.rhs_evals,
-        wall_s: wall,
-    };
+    let stats = accumulator.run_stats(wall);
     Ok(Done {
         summary: accumulator.summary(header, stats),
         accumulator,

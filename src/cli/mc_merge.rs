@@ -7,7 +7,6 @@ use super::mc_exec::{Done, Wrapped, stream_to, write_error};
 use std::time::Instant;
 use tumble_core::dispersion::merge::{Block, check, read_block};
 use tumble_core::dispersion::records::{self, Meta};
-use tumble_core::dispersion::summary::RunStats;
 use tumble_core::dispersion::{Header, Shard};
 
 pub fn run(args: MergeArgs) -> Result<(), CliError> {
@@ -66,11 +65,8 @@ pub fn run(args: MergeArgs) -> Result<(), CliError> {
         }
     };
     let wall = started.elapsed().as_secs_f64();
-    let stats = RunStats {
-        runs_per_s: accumulator.samples as f64 / wall.max(1e-9),
-        rhs_evals: 0,
-        wall_s: wall,
-    };
+    // Records carry no solver cost, so the merged accumulator's is 0.
+    let stats = accumulator.run_stats(wall);
     let done = Done {
         summary: accumulator.summary(header, stats),
         accumulator,

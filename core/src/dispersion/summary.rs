@@ -76,6 +76,15 @@ impl Accumulator {
         });
     }
 
+    /// The run's cost for the summary, from its wall-clock seconds.
+    pub fn run_stats(&self, wall_s: f64) -> RunStats {
+        RunStats {
+            runs_per_s: self.samples as f64 / wall_s.max(1e-9),
+            rhs_evals: self.rhs_evals,
+            wall_s,
+        }
+    }
+
     pub fn summary(&self, header: Header, stats: RunStats) -> Summary {
         let succeeded = self.samples - self.failed;
         let share = |count: u64, of: u64| Share {
