@@ -1,6 +1,6 @@
 //! Aerodynamic coefficients as functions of the angle of attack (docs/model.md, "Aerodynamic coefficients").
 
-use super::near_angle::NearAngle;
+use super::sin_cos::sin_cos;
 use super::table::Table;
 use crate::solver::sign;
 use serde::{Deserialize, Serialize};
@@ -47,7 +47,7 @@ impl Aero {
     pub fn at(&self, alpha: f64) -> Coefficients {
         match self.kind {
             AeroKind::FullCircle => {
-                let (s, c) = libm::sincos(alpha);
+                let (s, c) = sin_cos(alpha);
                 self.full_circle(s, c, s.abs())
             }
             AeroKind::SmallAngle => self.small_angle(alpha),
@@ -71,12 +71,11 @@ impl Aero {
     /// The coefficients with |sin α| taken as `sin_sign`·sin α, where `sin_sign` is the sign
     /// of sin α on the current stretch: equal to [`Aero::at`] there, and continued smoothly
     /// past α = 0° or 180°, where the wake drag has a kink that the solver meets as an event.
-    /// `near` is an angle close to α, for its sine and cosine.
     #[inline]
-    pub fn at_on_branch(&self, alpha: f64, near: &NearAngle, sin_sign: f64) -> Coefficients {
+    pub fn at_on_branch(&self, alpha: f64, sin_sign: f64) -> Coefficients {
         match self.kind {
             AeroKind::FullCircle => {
-                let (s, c) = near.sin_cos(alpha);
+                let (s, c) = sin_cos(alpha);
                 self.full_circle(s, c, sin_sign * s)
             }
             AeroKind::SmallAngle => self.small_angle(alpha),
@@ -114,7 +113,7 @@ impl Aero {
     pub fn moment_shape(&self, alpha: f64) -> f64 {
         match self.kind {
             AeroKind::FullCircle => {
-                let (s, c) = libm::sincos(alpha);
+                let (s, c) = sin_cos(alpha);
                 s * c
             }
             AeroKind::SmallAngle => alpha,
@@ -146,7 +145,7 @@ impl Aero {
 /// sign(sin α) just after the start: that of sin α, or where sin α = 0 the sign it takes as
 /// α moves (+1 at rest, where either branch gives the same drag).
 pub fn initial_sin_sign(alpha: f64, alpha_rate: f64) -> f64 {
-    let (s, c) = libm::sincos(alpha);
+    let (s, c) = sin_cos(alpha);
     match sign(s) {
         0.0 => match sign(c * alpha_rate) {
             0.0 => 1.0,
@@ -159,7 +158,7 @@ pub fn initial_sin_sign(alpha: f64, alpha_rate: f64) -> f64 {
 /// sign(sin α) after a zero of C_M ∝ sin α cos α: it flips where sin α is the factor that
 /// vanished.
 pub fn sin_sign_after_moment_zero(alpha: f64, sin_sign: f64) -> f64 {
-    let (s, c) = libm::sincos(alpha);
+    let (s, c) = sin_cos(alpha);
     if s.abs() < c.abs() {
         -sin_sign
     } else {

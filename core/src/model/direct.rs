@@ -4,7 +4,7 @@
 use super::aero::{initial_sin_sign, sin_sign_after_moment_zero};
 use super::body::Body;
 use super::formulation::{EventKind, Events, Formulation, Sample, State6, standard_events};
-use super::free_fall::{FreeFall, Near};
+use super::free_fall::FreeFall;
 use crate::solver::{EventSpec, OdeSystem};
 
 /// The state component that is this formulation's own: the frame speed V.
@@ -17,7 +17,6 @@ pub struct Direct {
     events: Events<3>,
     /// sign(sin α) on the current stretch (see `Aero::at_on_branch`).
     sin_sign: f64,
-    near: Near,
     y0: State6,
     /// S l / (2I): α̈ = this · ρ V² C_M.
     moment_per_inertia: f64,
@@ -35,7 +34,6 @@ impl Direct {
             events: standard_events(stop_at_ground),
             sin_sign: initial_sin_sign(alpha, alpha_rate),
             y0: FreeFall::initial_state(initial, speed),
-            near: FreeFall::near(&FreeFall::initial_state(initial, speed)),
             moment_per_inertia: body.q(1.0, 1.0),
             damping_per_inertia: body.damping_per_inertia(),
             force_per_mass: body.force_per_mass(),
@@ -63,9 +61,9 @@ impl OdeSystem<6> for Direct {
         let c = self
             .body
             .aero
-            .at_on_branch(FreeFall::alpha(y), &self.near.alpha, self.sin_sign);
+            .at_on_branch(FreeFall::alpha(y), self.sin_sign);
         let k = self.force_per_mass * rho * speed;
-        let (alpha_rate, x_rate, z_rate) = self.frame.kinematics(y, speed, &self.near.gamma);
+        let (alpha_rate, x_rate, z_rate) = self.frame.kinematics(y, speed);
         State6::from([
             alpha_rate,
             self.alpha_acc(rho, speed, c.moment, alpha_rate),
@@ -74,10 +72,6 @@ impl OdeSystem<6> for Direct {
             x_rate,
             z_rate,
         ])
-    }
-
-    fn accepted(&mut self, _t: f64, y: &State6) {
-        self.near = FreeFall::near(y);
     }
 
     fn events(&self) -> &[EventSpec] {

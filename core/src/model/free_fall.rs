@@ -6,7 +6,7 @@
 use super::aero::Aero;
 use super::atmosphere::G0;
 use super::formulation::{EventKind, Sample, State6};
-use super::near_angle::NearAngle;
+use super::sin_cos::sin_cos;
 
 /// Where the free-fall frame starts.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -16,14 +16,6 @@ pub struct FreeFall {
 }
 
 /// The state's layout in the free-fall frame.
-/// α and γ of the last accepted state: the right-hand side's sines and cosines are taken
-/// near them (see `NearAngle`).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Near {
-    pub alpha: NearAngle,
-    pub gamma: NearAngle,
-}
-
 const ALPHA: usize = 0;
 const ALPHA_RATE: usize = 1;
 const GAMMA: usize = 3;
@@ -44,23 +36,16 @@ impl FreeFall {
     }
 
     /// α and γ of `y` as references for the sines and cosines of the next step's stages.
-    pub fn near(y: &State6) -> Near {
-        Near {
-            alpha: NearAngle::new(y[ALPHA]),
-            gamma: NearAngle::new(y[GAMMA]),
-        }
-    }
-
-    /// α̇, ẋ, ż: the kinematic rows of the right-hand side; `near` is an angle close to γ.
+    /// α̇, ẋ, ż: the kinematic rows of the right-hand side.
     #[inline]
-    pub fn kinematics(&self, y: &State6, speed: f64, near: &NearAngle) -> (f64, f64, f64) {
-        let (sg, cg) = near.sin_cos(y[GAMMA]);
+    pub fn kinematics(&self, y: &State6, speed: f64) -> (f64, f64, f64) {
+        let (sg, cg) = sin_cos(y[GAMMA]);
         (y[ALPHA_RATE], speed * cg, speed * sg)
     }
 
     /// The state's meaning, given the frame speed V and the pitch acceleration.
     pub fn sample(&self, t: f64, y: &State6, speed: f64, alpha_acc: f64) -> Sample {
-        let (sg, cg) = libm::sincos(y[GAMMA]);
+        let (sg, cg) = sin_cos(y[GAMMA]);
         Sample {
             t,
             alpha: y[ALPHA],

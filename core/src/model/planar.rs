@@ -6,7 +6,7 @@ use super::aero::{Coefficients, initial_sin_sign, sin_sign_after_moment_zero};
 use super::atmosphere::G0;
 use super::body::Body;
 use super::formulation::{EventKind, Events, Formulation, Sample, State6, standard_events};
-use super::near_angle::NearAngle;
+use super::sin_cos::sin_cos;
 use super::wind::Wind;
 use crate::solver::{EventSpec, OdeSystem};
 use std::f64::consts::{PI, TAU};
@@ -30,8 +30,6 @@ pub struct Planar {
     /// γ at the end of the last accepted step: the right-hand side takes atan2's branch
     /// within π of it, so that α is continuous for coefficients that are not periodic.
     gamma_ref: f64,
-    /// α at the end of the last accepted step, for the stages' sin α and cos α.
-    alpha_near: NearAngle,
     /// γ₀ as given: the time series is unwrapped from it.
     gamma0: f64,
     y0: State6,
@@ -76,7 +74,7 @@ impl Planar {
         gravity: f64,
     ) -> Self {
         let [alpha, alpha_rate, speed, gamma] = initial;
-        let (sg, cg) = libm::sincos(gamma);
+        let (sg, cg) = sin_cos(gamma);
         let z0 = body.z0;
         let u0 = speed * cg + wind.speed(z0);
         let y = State6::from([alpha + gamma, 0.0, u0, speed * sg, body.x0, z0]);
@@ -84,7 +82,6 @@ impl Planar {
             events: standard_events(stop_at_ground),
             sin_sign: initial_sin_sign(alpha, alpha_rate),
             gamma_ref: gamma,
-            alpha_near: NearAngle::new(y[THETA] - gamma),
             gamma0: gamma,
             y0: y,
             moment_per_inertia: body.q(1.0, 1.0),
@@ -112,9 +109,7 @@ impl Planar {
     /// [`Self::local_on`] with atan2's branch taken within π of `gamma_ref`.
     #[inline]
     fn local_near(&self, y: &State6, gamma_ref: f64, on_branch: bool) -> Local {
-        let vx = y[U] - self.wind.speed(y[Z]);
-        let vz = y[W];
-        let gamma = nearest_branch(vz.atan2(vx), gamma_ref);
+        let (vx, vz, gamma) = self.air_velocity(y, gamma_ref);
         let alpha = y[THETA] - gamma;
         Local {
             vx,
@@ -126,11 +121,19 @@ impl Planar {
             coefficients: if on_branch {
                 self.body
                     .aero
-                    .at_on_branch(alpha, &self.alpha_near, self.sin_sign)
+                    .at_on_branch(alpha, self.sin_sign)
             } else {
                 self.body.aero.at(alpha)
             },
         }
+    }
+
+    /// The air-relative velocity (v_x, v_z) and its γ, within π of `gamma_ref`.
+    #[inline]
+    fn air_velocity(&self, y: &State6, gamma_ref: f64) -> (f64, f64, f64) {
+        let vx = y[U] - self.wind.speed(y[Z]);
+        let vz = y[W];
+        (vx, vz, nearest_branch(vz.atan2(vx), gamma_ref))
     }
 
     #[inline]
@@ -204,9 +207,7 @@ impl OdeSystem<6> for Planar {
     }
 
     fn accepted(&mut self, _t: f64, y: &State6) {
-        let l = self.local(y);
-        self.gamma_ref = l.gamma;
-        self.alpha_near = NearAngle::new(l.alpha);
+        self.gamma_ref = self.air_velocity(y, self.gamma_ref).2;
     }
 }
 

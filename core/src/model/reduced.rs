@@ -3,7 +3,7 @@
 use super::aero::{initial_sin_sign, sin_sign_after_moment_zero};
 use super::body::Body;
 use super::formulation::{EventKind, Events, Formulation, Sample, State6, standard_events};
-use super::free_fall::{FreeFall, Near};
+use super::free_fall::FreeFall;
 use super::inputs::Root;
 use crate::solver::{EventSpec, OdeSystem, sign};
 
@@ -26,7 +26,6 @@ pub struct Reduced {
     events: Events<3>,
     /// sign(sin α) on the current stretch (see `Aero::at_on_branch`).
     sin_sign: f64,
-    near: Near,
     y0: State6,
     q0: f64,
     v0: f64,
@@ -56,7 +55,6 @@ impl Reduced {
             events: standard_events(stop_at_ground),
             sin_sign: initial_sin_sign(alpha, alpha_rate),
             y0: FreeFall::initial_state(initial, q0),
-            near: FreeFall::near(&FreeFall::initial_state(initial, q0)),
             q0,
             v0: speed,
             eps_per_rho: body.epsilon(1.0),
@@ -85,7 +83,7 @@ impl OdeSystem<6> for Reduced {
         let c = self
             .body
             .aero
-            .at_on_branch(FreeFall::alpha(y), &self.near.alpha, self.sin_sign);
+            .at_on_branch(FreeFall::alpha(y), self.sin_sign);
         let speed = self.speed(q, rho);
         // q̇ = s·sign(C_M)·√(2ε)|C_D| q^{3/2}; q·√|q| keeps q = 0 a fixed point if a step
         // overshoots it.
@@ -94,7 +92,7 @@ impl OdeSystem<6> for Reduced {
             * (2.0 * self.eps_per_rho * rho * q.abs()).sqrt()
             * c.drag.abs()
             * q;
-        let (alpha_rate, x_rate, z_rate) = self.frame.kinematics(y, speed, &self.near.gamma);
+        let (alpha_rate, x_rate, z_rate) = self.frame.kinematics(y, speed);
         State6::from([
             alpha_rate,
             q * c.moment,
@@ -103,10 +101,6 @@ impl OdeSystem<6> for Reduced {
             x_rate,
             z_rate,
         ])
-    }
-
-    fn accepted(&mut self, _t: f64, y: &State6) {
-        self.near = FreeFall::near(y);
     }
 
     fn events(&self) -> &[EventSpec] {

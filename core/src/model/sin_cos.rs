@@ -1,0 +1,99 @@
+//! sin x and cos x together, from a table of the 256 angles kπ/128 and short series about the
+//! nearest one (docs/model.md, "Numerics"): about a third of `libm::sincos`'s instructions, and
+//! no state, so every caller (the right-hand side, events, samples) can use it.
+
+use std::f64::consts::PI;
+use std::sync::LazyLock;
+
+const STEPS: usize = 256;
+/// π/128 with its low 21 bits cleared, so that k·STEP_HI is exact for |k| < 2²¹.
+const STEP_HI: f64 = f64::from_bits((PI / 128.0).to_bits() & !0x1f_ffff);
+/// π − `PI`, the part of π that `PI` rounds away.
+const PI_TAIL: f64 = 1.224_646_799_147_353_2e-16;
+/// The rest of π/128: STEP_HI + STEP_LO is π/128 to about 2⁻⁸⁵ of itself.
+const STEP_LO: f64 = (PI / 128.0 - STEP_HI) + PI_TAIL / 128.0;
+const INV_STEP: f64 = 128.0 / PI;
+/// Adding 1.5·2⁵² rounds to an integer and leaves it in the low bits of the mantissa.
+const ROUNDER: f64 = 6_755_399_441_055_744.0;
+/// libm beyond: well inside the 2²¹ steps (about 51 000 rad) where k·STEP_HI is exact.
+const REACH: f64 = 12_800.0;
+
+/// sin and cos of kπ/128 for k = 0..256, each within an ulp.
+static TABLE: LazyLock<[(f64, f64); STEPS]> = LazyLock::new(|| {
+    std::array::from_fn(|k| {
+        let (hi, lo) = (k as f64 * STEP_HI, k as f64 * STEP_LO);
+        let (s, c) = libm::sincos(hi);
+        (s + c * lo, c - s * lo)
+    })
+});
+
+/// (sin x, cos x), within 2⁻⁵² of libm's (absolute) for |x| < 12 800 rad; libm's own beyond
+/// and for NaN or infinities.
+#[inline]
+pub fn sin_cos(x: f64) -> (f64, f64) {
+    if !(x.abs() < REACH) {
+        return libm::sincos(x);
+    }
+    let shifted = x * INV_STEP + ROUNDER;
+    let k = shifted - ROUNDER;
+    let (s, c) = TABLE[shifted.to_bits() as usize & (STEPS - 1)];
+    // |d| ≤ π/256: the first omitted terms, d⁹/9! and d⁸/8!, are below 2⁻⁶⁴.
+    let d = (x - k * STEP_HI) - k * STEP_LO;
+    let d2 = d * d;
+    let sin_d = d + d * d2 * (-1.0 / 6.0 + d2 * (1.0 / 120.0 - d2 * (1.0 / 5040.0)));
+    let cos_d_minus_1 = d2 * (-0.5 + d2 * (1.0 / 24.0 - d2 * (1.0 / 720.0)));
+    (
+        s + (s * cos_d_minus_1 + c * sin_d),
+        c + (c * cos_d_minus_1 - s * sin_d),
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn worst_difference(xs: impl Iterator<Item = f64>) -> f64 {
+        xs.map(|x| {
+            let ((s, c), (s0, c0)) = (sin_cos(x), libm::sincos(x));
+            (s - s0).abs().max((c - c0).abs())
+        })
+        .fold(0.0, f64::max)
+    }
+
+    #[test]
+    fn matches_libm_within_an_ulp_of_one_over_its_reach() {
+        let across = (-200_000..=200_000).map(|k| k as f64 * (REACH / 200_000.0) * 0.999_999_7);
+        let worst = worst_difference(across);
+        assert!(worst <= f64::EPSILON, "worst absolute difference {worst:e}");
+    }
+
+    #[test]
+    fn matches_libm_beside_the_table_angles_and_halfway_between() {
+        let around = (0..4 * STEPS as i64).flat_map(|k| {
+            let a = (k - 2 * STEPS as i64) as f64 * PI / 128.0;
+            [-PI / 256.0, -1e-13, 0.0, 1e-13, PI / 256.0].map(|d| a + d)
+        });
+        let worst = worst_difference(around);
+        assert!(worst <= f64::EPSILON, "worst absolute difference {worst:e}");
+    }
+
+    /// Near a zero of sin, its value keeps its relative accuracy: events locate zeros of C_M.
+    #[test]
+    fn small_angles_keep_their_relative_accuracy() {
+        for x in [1e-300, -3e-20, 1e-9, -2.5e-5, 0.003] {
+            let (s, c) = sin_cos(x);
+            let (s0, c0) = libm::sincos(x);
+            assert!((s - s0).abs() <= s0.abs() * f64::EPSILON, "sin {x:e}: {s:e} against {s0:e}");
+            assert_eq!(c, c0, "cos {x:e}");
+        }
+        assert_eq!(sin_cos(0.0), (0.0, 1.0));
+    }
+
+    #[test]
+    fn leaves_large_and_non_finite_angles_to_libm() {
+        assert_eq!(sin_cos(1e6), libm::sincos(1e6));
+        assert_eq!(sin_cos(-REACH), libm::sincos(-REACH));
+        assert!(sin_cos(f64::NAN).0.is_nan());
+        assert!(sin_cos(f64::INFINITY).1.is_nan());
+    }
+}
