@@ -126,7 +126,13 @@ impl OdeSystem<6> for Reduced {
                  this root has no bounded solution here"
             ));
         }
-        let rho = self.density(t, y);
+        let z = self.frame.altitude(t, y);
+        // ρ falls with altitude: below the start ρ ≥ ρ(Z₀), where the bound on q already
+        // keeps V within the limit.
+        if z <= self.frame.z0 {
+            return Ok(());
+        }
+        let rho = self.body.density(z);
         if self.speed(y[Q], rho) > SPEED_GROWTH_LIMIT * self.v0 {
             let rho0 = self.body.initial_density();
             return Err(format!(
