@@ -47,6 +47,12 @@ impl Direct {
             * (self.moment_per_inertia * speed * moment + self.damping_per_inertia * alpha_rate)
     }
 
+    /// α̈ at a sample, from the plain coefficients.
+    fn sampled_alpha_acc(&self, t: f64, y: &State6) -> f64 {
+        let moment = self.body.aero.at(FreeFall::alpha(y)).moment;
+        self.alpha_acc(self.density(t, y), y[SPEED], moment, FreeFall::alpha_rate(y))
+    }
+
     #[inline]
     fn density(&self, t: f64, y: &State6) -> f64 {
         self.body.density(self.frame.altitude(t, y))
@@ -96,10 +102,11 @@ impl Formulation for Direct {
     }
 
     fn sample(&self, t: f64, y: &State6) -> Sample {
-        let rho = self.density(t, y);
-        let moment = self.body.aero.at(FreeFall::alpha(y)).moment;
-        let acc = self.alpha_acc(rho, y[SPEED], moment, FreeFall::alpha_rate(y));
-        self.frame.sample(t, y, y[SPEED], acc)
+        self.frame.sample(t, y, y[SPEED], self.sampled_alpha_acc(t, y))
+    }
+
+    fn attitude_after(&self, t: f64, y: &State6, _previous: Option<&Sample>) -> Sample {
+        self.frame.attitude(t, y, self.sampled_alpha_acc(t, y))
     }
 
     fn body(&self) -> &Body {

@@ -111,4 +111,9 @@ pub trait Formulation: OdeSystem<6> {
     fn sample_after(&self, t: f64, y: &State6, _previous: Option<&Sample>) -> Sample {
         self.sample(t, y)
     }
+    /// What the run's digest reads of `sample_after` (t, α, α̇, α̈, γ, the same bits), with the
+    /// rest left at zero where that is cheaper: for the grid points a run does not keep.
+    fn attitude_after(&self, t: f64, y: &State6, previous: Option<&Sample>) -> Sample {
+        self.sample_after(t, y, previous)
+    }
 }

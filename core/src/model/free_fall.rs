@@ -61,6 +61,18 @@ impl FreeFall {
     }
 
     /// The event function of each kind.
+    /// [`Self::sample`]'s attitude part alone (see `Formulation::attitude_after`).
+    pub fn attitude(&self, t: f64, y: &State6, alpha_acc: f64) -> Sample {
+        Sample {
+            t,
+            alpha: y[ALPHA],
+            alpha_rate: y[ALPHA_RATE],
+            alpha_acc,
+            gamma: y[GAMMA],
+            ..Sample::default()
+        }
+    }
+
     pub fn event(&self, aero: &Aero, kind: Option<EventKind>, t: f64, y: &State6) -> f64 {
         match kind {
             Some(EventKind::MomentZero) => aero.moment_shape(y[ALPHA]),

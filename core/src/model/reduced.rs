@@ -69,6 +69,12 @@ impl Reduced {
         (self.speed2_per_q_over_rho * q.max(0.0) / rho).sqrt()
     }
 
+    /// α̈ = q C_M(α), as samples give it.
+    #[inline]
+    fn alpha_acc(&self, y: &State6) -> f64 {
+        y[Q] * self.body.aero.at(FreeFall::alpha(y)).moment
+    }
+
     #[inline]
     fn density(&self, t: f64, y: &State6) -> f64 {
         self.body.density(self.frame.altitude(t, y))
@@ -154,8 +160,11 @@ impl Formulation for Reduced {
     fn sample(&self, t: f64, y: &State6) -> Sample {
         let rho = self.density(t, y);
         let speed = self.speed(y[Q], rho);
-        let moment = self.body.aero.at(FreeFall::alpha(y)).moment;
-        self.frame.sample(t, y, speed, y[Q] * moment)
+        self.frame.sample(t, y, speed, self.alpha_acc(y))
+    }
+
+    fn attitude_after(&self, t: f64, y: &State6, _previous: Option<&Sample>) -> Sample {
+        self.frame.attitude(t, y, self.alpha_acc(y))
     }
 
     fn body(&self) -> &Body {

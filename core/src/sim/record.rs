@@ -39,11 +39,20 @@ pub struct Recorder<F> {
     kinds: Vec<Option<EventKind>>,
     /// The first point is the impact (a body that starts on the ground, moving down).
     lands_at_start: bool,
-    /// The last point, its kind, and whether it was kept.
-    previous: Option<(Sample, PointKind, bool)>,
+    previous: Option<Previous>,
     pub digest: Digest,
     pub samples: Vec<Sample>,
     pub point_kinds: Vec<PointKind>,
+}
+
+/// The last point recorded.
+#[derive(Debug, Clone, Copy)]
+struct Previous {
+    /// Only its attitude (`Formulation::attitude_after`) where it was not kept.
+    sample: Sample,
+    y: State6,
+    kind: PointKind,
+    kept: bool,
 }
 
 impl<F: Formulation> Recorder<F> {
@@ -75,30 +84,44 @@ impl<F: Formulation> Recorder<F> {
 
     /// Events are kept whatever `keep` says.
     fn record(&mut self, t: f64, y: &State6, kind: PointKind, keep: bool) {
-        let previous = self.previous.map(|(p, _, _)| p);
-        let s = self.sampler.sample_after(t, y, previous.as_ref());
+        let previous = self.previous.map(|p| p.sample);
         let kind = if previous.is_none() && self.lands_at_start {
             PointKind::Impact
         } else {
             kind
         };
-        self.digest.push(&s, kind);
         let keep = keep || kind != PointKind::Grid;
+        // A grid point that is not kept only widens the digest's ranges; the first point is
+        // also the digest's start.
+        let s = if keep || previous.is_none() {
+            self.sampler.sample_after(t, y, previous.as_ref())
+        } else {
+            self.sampler.attitude_after(t, y, previous.as_ref())
+        };
+        self.digest.push(&s, kind);
         if keep {
             self.samples.push(s);
             self.point_kinds.push(kind);
         }
-        self.previous = Some((s, kind, keep));
+        self.previous = Some(Previous {
+            sample: s,
+            y: *y,
+            kind,
+            kept: keep,
+        });
     }
 
     /// Adds the final state if the grid did not end exactly there, and keeps the last point
     /// whatever was asked. The driver reports in time order, so the points are sorted.
     pub fn finish(&mut self, t: f64, y: State6) {
         match self.previous {
-            Some((p, kind, kept)) if p.t >= t => {
-                if !kept {
-                    self.samples.push(p);
-                    self.point_kinds.push(kind);
+            Some(p) if p.sample.t >= t => {
+                if !p.kept {
+                    // Its own γ is the branch to sample it on.
+                    let whole = self.sampler.sample_after(p.sample.t, &p.y, Some(&p.sample));
+                    self.digest.last = Some(whole);
+                    self.samples.push(whole);
+                    self.point_kinds.push(p.kind);
                 }
             }
             _ => self.record(t, &y, PointKind::End, true),
