@@ -151,10 +151,23 @@ pub enum AtmosphereKind {
     Constant,
 }
 
+/// The first layer's formula continued below 0 m, where the air grows denser as it warms:
+/// smooth through Z = 0, unlike the sea-level density of [`ussa76_density`] there.
+fn first_layer_continued(z: f64) -> f64 {
+    let (t, p) = in_layer(&bases()[0], geopotential(z));
+    p * M0 / (R_STAR * t)
+}
+
 /// An atmosphere ready to evaluate: what the equations of motion call.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Atmosphere {
+    /// The 1976 standard, with sea-level density below 0 m.
     Ussa76,
+    /// The 1976 standard with its first layer continued below 0 m: for runs that stop at
+    /// ground contact, which never report a state below it but whose last step's stages
+    /// reach there. A kink at Z = 0 would spoil that step's error estimate and cost rejected
+    /// steps; no result depends on the air below ground beyond the tolerance.
+    Ussa76ContinuedBelowGround,
     Constant { density: f64 },
 }
 
@@ -163,6 +176,8 @@ impl Atmosphere {
     pub fn density(&self, z: f64) -> f64 {
         match *self {
             Atmosphere::Ussa76 => ussa76_density(z),
+            Atmosphere::Ussa76ContinuedBelowGround if z < 0.0 => first_layer_continued(z),
+            Atmosphere::Ussa76ContinuedBelowGround => ussa76_density(z),
             Atmosphere::Constant { density } => density,
         }
     }
@@ -175,6 +190,25 @@ mod tests {
     /// The table against the layers' formula every 1.7 m (so off the knots) from 0 to 86 km,
     /// through every layer base. A cubic Hermite interpolant errs by at most
     /// (spacing)⁴/384 · max|ρ⁗|, and ρ⁗ ≈ ρ/H⁴ with a scale height H ≥ 5.4 km: 1.9e-11.
+    #[test]
+    fn the_continued_first_layer_meets_the_table_at_the_ground_and_rises_below_it() {
+        let continued = Atmosphere::Ussa76ContinuedBelowGround;
+        let (at_ground, just_below) = (continued.density(0.0), continued.density(-1e-9));
+        assert!((just_below - at_ground).abs() / at_ground < 2e-11);
+        let mut previous = at_ground;
+        for k in 1..=100 {
+            let rho = continued.density(-50.0 * k as f64);
+            assert!(rho > previous, "{rho} at {} m", -50 * k);
+            previous = rho;
+        }
+        // 1 km down, T = 294.65 K: ρ = ρ₀ (T/T₀)^(g₀M₀/(R*L) − 1).
+        let expected = SEA_LEVEL_DENSITY
+            * (294.65_f64 / T0).powf(G0 * M0 / (R_STAR * 0.0065) - 1.0);
+        let rho = continued.density(-1000.0 * R0 / (R0 + 1000.0));
+        assert!((rho - expected).abs() / expected < 1e-12, "{rho} against {expected}");
+        assert_eq!(continued.density(1234.5), Atmosphere::Ussa76.density(1234.5));
+    }
+
     #[test]
     fn lower_table_is_the_layer_formula_to_2e_11() {
         let mut worst: f64 = 0.0;

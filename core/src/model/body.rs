@@ -45,6 +45,9 @@ impl Body {
                 induced_drag_factor: r.induced_drag_factor,
             },
             atmosphere: match inputs.atmosphere.model {
+                AtmosphereKind::Ussa76 if inputs.run.stop_at_ground => {
+                    Atmosphere::Ussa76ContinuedBelowGround
+                }
                 AtmosphereKind::Ussa76 => Atmosphere::Ussa76,
                 AtmosphereKind::Constant => Atmosphere::Constant {
                     density: inputs.atmosphere.density_kg_m3,
