@@ -71,7 +71,7 @@ impl Aero {
     /// The coefficients with |sin α| taken as `sin_sign`·sin α, where `sin_sign` is the sign
     /// of sin α on the current stretch: equal to [`Aero::at`] there, and continued smoothly
     /// past α = 0° or 180°, where the wake drag has a kink that the solver meets as an event.
-    #[inline]
+    #[inline(always)]
     pub fn at_on_branch(&self, alpha: f64, sin_sign: f64) -> Coefficients {
         match self.kind {
             AeroKind::FullCircle => {

@@ -74,6 +74,7 @@ fn pressure_in_layer(base: &LayerBase, h: f64) -> f64 {
     }
 }
 
+#[inline]
 fn geopotential(z: f64) -> f64 {
     R0 * z / (R0 + z)
 }
@@ -99,6 +100,7 @@ fn layered(z: f64) -> (f64, f64) {
     in_layer(layer_of(h), h)
 }
 
+#[inline]
 fn lower_table() -> &'static Table {
     static TABLE: std::sync::OnceLock<Table> = std::sync::OnceLock::new();
     TABLE.get_or_init(|| {
@@ -112,6 +114,7 @@ fn lower_table() -> &'static Table {
     })
 }
 
+#[cold]
 fn upper_density(z_km: f64) -> f64 {
     let i = UPPER_TABLE
         .windows(2)
@@ -126,6 +129,7 @@ fn upper_density(z_km: f64) -> f64 {
 
 /// Density of the 1976 standard at geometric altitude `z` (m). Below 0 m it is the sea-level
 /// density (docs/model.md, "Atmosphere": runs may continue past ground contact).
+#[inline]
 pub fn ussa76_density(z: f64) -> f64 {
     if z <= 0.0 {
         // Runs past ground contact spend most of their time here: skip the power law.
@@ -153,6 +157,7 @@ pub enum AtmosphereKind {
 
 /// The first layer's formula continued below 0 m, where the air grows denser as it warms:
 /// smooth through Z = 0, unlike the sea-level density of [`ussa76_density`] there.
+#[cold]
 fn first_layer_continued(z: f64) -> f64 {
     let (t, p) = in_layer(&bases()[0], geopotential(z));
     p * M0 / (R_STAR * t)
@@ -172,7 +177,7 @@ pub enum Atmosphere {
 }
 
 impl Atmosphere {
-    #[inline]
+    #[inline(always)]
     pub fn density(&self, z: f64) -> f64 {
         match *self {
             Atmosphere::Ussa76 => ussa76_density(z),
