@@ -3,7 +3,6 @@
 //! no state, so every caller (the right-hand side, events, samples) can use it.
 
 use std::f64::consts::PI;
-use std::sync::LazyLock;
 
 const STEPS: usize = 256;
 /// π/128 with its low 21 bits cleared, so that k·STEP_HI is exact for |k| < 2²¹.
@@ -18,20 +17,16 @@ const ROUNDER: f64 = 6_755_399_441_055_744.0;
 /// libm beyond: well inside the 2²¹ steps (about 51 000 rad) where k·STEP_HI is exact.
 const REACH: f64 = 12_800.0;
 
-/// sin and cos of kπ/128 for k = 0..256, each within an ulp.
-static TABLE: LazyLock<[(f64, f64); STEPS]> = LazyLock::new(|| {
-    std::array::from_fn(|k| {
-        let (hi, lo) = (k as f64 * STEP_HI, k as f64 * STEP_LO);
-        let (s, c) = libm::sincos(hi);
-        (s + c * lo, c - s * lo)
-    })
-});
+/// sin and cos of kπ/128 for k = 0..256, each within an ulp: libm's at k·STEP_HI, moved on
+/// by k·STEP_LO to first order (written by `build.rs`; sin π/4 is one of them).
+#[allow(clippy::approx_constant)]
+static TABLE: [(f64, f64); STEPS] = include!(concat!(env!("OUT_DIR"), "/sin_cos_table.rs"));
 
 /// (sin x, cos x), within 2⁻⁵² of libm's (absolute) for |x| < 12 800 rad; libm's own beyond
 /// and for NaN or infinities.
 #[inline]
 pub fn sin_cos(x: f64) -> (f64, f64) {
-    if !(x.abs() < REACH) {
+    if x.is_nan() || x.abs() >= REACH {
         return libm::sincos(x);
     }
     let shifted = x * INV_STEP + ROUNDER;
@@ -58,6 +53,17 @@ mod tests {
             (s - s0).abs().max((c - c0).abs())
         })
         .fold(0.0, f64::max)
+    }
+
+    #[test]
+    fn the_built_table_is_libm_moved_on_by_the_split_of_pi_over_128() {
+        for (k, &entry) in TABLE.iter().enumerate() {
+            let (hi, lo) = (k as f64 * STEP_HI, k as f64 * STEP_LO);
+            let (s, c) = libm::sincos(hi);
+            assert_eq!(entry, (s + c * lo, c - s * lo), "k = {k}");
+        }
+        assert_eq!(STEP_HI.to_bits() & 0x1f_ffff, 0);
+        assert!((STEP_HI + STEP_LO - PI / 128.0).abs() <= f64::EPSILON * STEP_LO.abs());
     }
 
     #[test]
