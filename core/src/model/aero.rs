@@ -43,7 +43,7 @@ pub struct Aero {
 }
 
 impl Aero {
-    #[inline]
+    #[inline(always)]
     pub fn at(&self, alpha: f64) -> Coefficients {
         match self.kind {
             AeroKind::FullCircle => {

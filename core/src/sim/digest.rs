@@ -7,27 +7,44 @@ use super::record::PointKind;
 use crate::model::formulation::Sample;
 use std::f64::consts::PI;
 
-/// Smallest and largest of a quantity, or `None` before the first value.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct Span(Option<(f64, f64)>);
+/// Smallest and largest of a quantity, empty (lo > hi) before the first value. Every point
+/// of a run passes through here, so a comparison, not `f64::min`'s care for NaN (a run's
+/// states are finite).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Span {
+    lo: f64,
+    hi: f64,
+}
+
+impl Default for Span {
+    fn default() -> Self {
+        Span {
+            lo: f64::INFINITY,
+            hi: f64::NEG_INFINITY,
+        }
+    }
+}
 
 impl Span {
+    #[inline]
     fn include(&mut self, v: f64) {
-        self.0 = Some(match self.0 {
-            None => (v, v),
-            Some((lo, hi)) => (lo.min(v), hi.max(v)),
-        });
+        if v < self.lo {
+            self.lo = v;
+        }
+        if v > self.hi {
+            self.hi = v;
+        }
     }
 
     fn join(self, other: Span) -> Span {
-        match (self.0, other.0) {
-            (Some((a, b)), Some((c, d))) => Span(Some((a.min(c), b.max(d)))),
-            (x, y) => Span(x.or(y)),
+        Span {
+            lo: self.lo.min(other.lo),
+            hi: self.hi.max(other.hi),
         }
     }
 
     pub fn get(self) -> Option<(f64, f64)> {
-        self.0
+        (self.lo <= self.hi).then_some((self.lo, self.hi))
     }
 }
 
@@ -99,7 +116,9 @@ impl Digest {
         }
         self.gamma.include(s.gamma);
         self.pitch.include(s.pitch());
-        self.alpha_acc_max = self.alpha_acc_max.max(s.alpha_acc.abs());
+        if s.alpha_acc.abs() > self.alpha_acc_max {
+            self.alpha_acc_max = s.alpha_acc.abs();
+        }
         self.last = Some(*s);
     }
 
