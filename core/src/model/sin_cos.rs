@@ -1,23 +1,23 @@
-//! sin x and cos x together, from a table of the 256 angles kπ/128 and short series about the
+//! sin x and cos x together, from a table of the 1024 angles kπ/512 and short series about the
 //! nearest one (docs/model.md, "Numerics"): about a third of `libm::sincos`'s instructions, and
 //! no state, so every caller (the right-hand side, events, samples) can use it.
 
 use std::f64::consts::PI;
 
-const STEPS: usize = 256;
-/// π/128 with its low 21 bits cleared, so that k·STEP_HI is exact for |k| < 2²¹.
-const STEP_HI: f64 = f64::from_bits((PI / 128.0).to_bits() & !0x1f_ffff);
+const STEPS: usize = 1024;
+/// π/512 with its low 22 bits cleared, so that k·STEP_HI is exact for |k| < 2²².
+const STEP_HI: f64 = f64::from_bits((PI / 512.0).to_bits() & !0x3f_ffff);
 /// π − `PI`, the part of π that `PI` rounds away.
 const PI_TAIL: f64 = 1.224_646_799_147_353_2e-16;
-/// The rest of π/128: STEP_HI + STEP_LO is π/128 to about 2⁻⁸⁵ of itself.
-const STEP_LO: f64 = (PI / 128.0 - STEP_HI) + PI_TAIL / 128.0;
-const INV_STEP: f64 = 128.0 / PI;
+/// The rest of π/512: STEP_HI + STEP_LO is π/512 to about 2⁻⁸⁵ of itself.
+const STEP_LO: f64 = (PI / 512.0 - STEP_HI) + PI_TAIL / 512.0;
+const INV_STEP: f64 = 512.0 / PI;
 /// Adding 1.5·2⁵² rounds to an integer and leaves it in the low bits of the mantissa.
 const ROUNDER: f64 = 6_755_399_441_055_744.0;
-/// libm beyond: well inside the 2²¹ steps (about 51 000 rad) where k·STEP_HI is exact.
+/// libm beyond: inside the 2²² steps (about 25 700 rad) where k·STEP_HI is exact.
 const REACH: f64 = 12_800.0;
 
-/// sin and cos of kπ/128 for k = 0..256, each within an ulp: libm's at k·STEP_HI, moved on
+/// sin and cos of kπ/512 for k = 0..1024, each within an ulp: libm's at k·STEP_HI, moved on
 /// by k·STEP_LO to first order (written by `build.rs`; sin π/4 is one of them).
 #[allow(clippy::approx_constant)]
 static TABLE: [(f64, f64); STEPS] = include!(concat!(env!("OUT_DIR"), "/sin_cos_table.rs"));
@@ -32,11 +32,11 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     let shifted = x * INV_STEP + ROUNDER;
     let k = shifted - ROUNDER;
     let (s, c) = TABLE[shifted.to_bits() as usize & (STEPS - 1)];
-    // |d| ≤ π/256: the first omitted terms, d⁹/9! and d⁸/8!, are below 2⁻⁶⁴.
+    // |d| ≤ π/1024: the first omitted terms, d⁷/7! and d⁶/6!, are below 2⁻⁵⁹.
     let d = (x - k * STEP_HI) - k * STEP_LO;
     let d2 = d * d;
-    let sin_d = d + d * d2 * (-1.0 / 6.0 + d2 * (1.0 / 120.0 - d2 * (1.0 / 5040.0)));
-    let cos_d_minus_1 = d2 * (-0.5 + d2 * (1.0 / 24.0 - d2 * (1.0 / 720.0)));
+    let sin_d = d + d * d2 * (-1.0 / 6.0 + d2 * (1.0 / 120.0));
+    let cos_d_minus_1 = d2 * (-0.5 + d2 * (1.0 / 24.0));
     (
         s + (s * cos_d_minus_1 + c * sin_d),
         c + (c * cos_d_minus_1 - s * sin_d),
@@ -56,14 +56,14 @@ mod tests {
     }
 
     #[test]
-    fn the_built_table_is_libm_moved_on_by_the_split_of_pi_over_128() {
+    fn the_built_table_is_libm_moved_on_by_the_split_of_pi_over_512() {
         for (k, &entry) in TABLE.iter().enumerate() {
             let (hi, lo) = (k as f64 * STEP_HI, k as f64 * STEP_LO);
             let (s, c) = libm::sincos(hi);
             assert_eq!(entry, (s + c * lo, c - s * lo), "k = {k}");
         }
-        assert_eq!(STEP_HI.to_bits() & 0x1f_ffff, 0);
-        assert!((STEP_HI + STEP_LO - PI / 128.0).abs() <= f64::EPSILON * STEP_LO.abs());
+        assert_eq!(STEP_HI.to_bits() & 0x3f_ffff, 0);
+        assert!((STEP_HI + STEP_LO - PI / 512.0).abs() <= f64::EPSILON * STEP_LO.abs());
     }
 
     #[test]
@@ -76,8 +76,8 @@ mod tests {
     #[test]
     fn matches_libm_beside_the_table_angles_and_halfway_between() {
         let around = (0..4 * STEPS as i64).flat_map(|k| {
-            let a = (k - 2 * STEPS as i64) as f64 * PI / 128.0;
-            [-PI / 256.0, -1e-13, 0.0, 1e-13, PI / 256.0].map(|d| a + d)
+            let a = (k - 2 * STEPS as i64) as f64 * PI / 512.0;
+            [-PI / 1024.0, -1e-13, 0.0, 1e-13, PI / 1024.0].map(|d| a + d)
         });
         let worst = worst_difference(around);
         assert!(worst <= f64::EPSILON, "worst absolute difference {worst:e}");
