@@ -39,8 +39,10 @@ impl Table {
     /// ρ at geopotential altitude `h`, 0 ≤ h ≤ the `top_h` the table was built to.
     #[inline]
     pub(super) fn density(&self, h: f64) -> f64 {
-        let x = h / SPACING;
-        let i = (x as usize).min(self.cubics.len() - 1);
+        let x = h * (1.0 / SPACING);
+        // 0 ≤ x ≤ the number of intervals, so u32 holds it (and converts in fewer
+        // instructions than usize, which x86 has no conversion for).
+        let i = (x as u32 as usize).min(self.cubics.len() - 1);
         let u = x - i as f64;
         let [c0, c1, c2, c3] = self.cubics[i];
         ((c3 * u + c2) * u + c1) * u + c0
