@@ -9,6 +9,7 @@ use parquet::data_type::{BoolType, ByteArray, ByteArrayType, DoubleType, Int64Ty
 use parquet::errors::ParquetError;
 use parquet::file::metadata::KeyValue;
 use parquet::file::properties::WriterProperties;
+use parquet::schema::types::ColumnPath;
 use parquet::file::reader::{FileReader, SerializedFileReader};
 use parquet::file::writer::SerializedFileWriter;
 use parquet::record::Field;
@@ -70,7 +71,14 @@ impl Writer {
             .into_iter()
             .map(|(k, v)| KeyValue::new(k, v))
             .collect();
-        let props = WriterProperties::builder()
+        // Drawn values and outcomes are nearly all distinct: a dictionary of them only costs
+        // a hash per value. The two text columns repeat a few strings.
+        let props = ["mode", "error"]
+            .into_iter()
+            .fold(
+                WriterProperties::builder().set_dictionary_enabled(false),
+                |b, name| b.set_column_dictionary_enabled(ColumnPath::from(name), true),
+            )
             .set_key_value_metadata(Some(pairs))
             .set_created_by(format!("tumble {}", meta.version))
             .build();
