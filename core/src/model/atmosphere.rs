@@ -173,7 +173,9 @@ pub enum Atmosphere {
     /// reach there. A kink at Z = 0 would spoil that step's error estimate and cost rejected
     /// steps; no result depends on the air below ground beyond the tolerance.
     Ussa76ContinuedBelowGround,
-    Constant { density: f64 },
+    Constant {
+        density: f64,
+    },
 }
 
 impl Atmosphere {
@@ -207,11 +209,17 @@ mod tests {
             previous = rho;
         }
         // 1 km down, T = 294.65 K: ρ = ρ₀ (T/T₀)^(g₀M₀/(R*L) − 1).
-        let expected = SEA_LEVEL_DENSITY
-            * (294.65_f64 / T0).powf(G0 * M0 / (R_STAR * 0.0065) - 1.0);
+        let expected =
+            SEA_LEVEL_DENSITY * (294.65_f64 / T0).powf(G0 * M0 / (R_STAR * 0.0065) - 1.0);
         let rho = continued.density(-1000.0 * R0 / (R0 + 1000.0));
-        assert!((rho - expected).abs() / expected < 1e-12, "{rho} against {expected}");
-        assert_eq!(continued.density(1234.5), Atmosphere::Ussa76.density(1234.5));
+        assert!(
+            (rho - expected).abs() / expected < 1e-12,
+            "{rho} against {expected}"
+        );
+        assert_eq!(
+            continued.density(1234.5),
+            Atmosphere::Ussa76.density(1234.5)
+        );
     }
 
     #[test]

@@ -50,7 +50,12 @@ impl Direct {
     /// α̈ at a sample, from the plain coefficients.
     fn sampled_alpha_acc(&self, t: f64, y: &State6) -> f64 {
         let moment = self.body.aero.at(FreeFall::alpha(y)).moment;
-        self.alpha_acc(self.density(t, y), y[SPEED], moment, FreeFall::alpha_rate(y))
+        self.alpha_acc(
+            self.density(t, y),
+            y[SPEED],
+            moment,
+            FreeFall::alpha_rate(y),
+        )
     }
 
     #[inline]
@@ -102,7 +107,8 @@ impl Formulation for Direct {
     }
 
     fn sample(&self, t: f64, y: &State6) -> Sample {
-        self.frame.sample(t, y, y[SPEED], self.sampled_alpha_acc(t, y))
+        self.frame
+            .sample(t, y, y[SPEED], self.sampled_alpha_acc(t, y))
     }
 
     fn attitude_after(&self, t: f64, y: &State6, _previous: Option<&Sample>) -> Sample {

@@ -119,9 +119,7 @@ impl Planar {
             alpha,
             rho: self.body.density(y[Z]),
             coefficients: if on_branch {
-                self.body
-                    .aero
-                    .at_on_branch(alpha, self.sin_sign)
+                self.body.aero.at_on_branch(alpha, self.sin_sign)
             } else {
                 self.body.aero.at(alpha)
             },

@@ -89,7 +89,10 @@ mod tests {
         for x in [1e-300, -3e-20, 1e-9, -2.5e-5, 0.003] {
             let (s, c) = sin_cos(x);
             let (s0, c0) = libm::sincos(x);
-            assert!((s - s0).abs() <= s0.abs() * f64::EPSILON, "sin {x:e}: {s:e} against {s0:e}");
+            assert!(
+                (s - s0).abs() <= s0.abs() * f64::EPSILON,
+                "sin {x:e}: {s:e} against {s0:e}"
+            );
             assert_eq!(c, c0, "cos {x:e}");
         }
         assert_eq!(sin_cos(0.0), (0.0, 1.0));
