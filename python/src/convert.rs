@@ -48,48 +48,45 @@ pub fn value_text(value: &Bound<'_, PyAny>) -> PyResult<String> {
 /// `set=` as `KEY=VALUE` assignments: a mapping of keys to values, or a sequence of
 /// `"KEY=VALUE"` strings as on the command line.
 pub fn assignments(set: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<String>> {
-    let Some(set) = set.filter(|s| !s.is_none()) else {
-        return Ok(Vec::new());
-    };
-    if let Ok(dict) = set.cast::<PyDict>() {
-        return dict
-            .iter()
-            .map(|(k, v)| Ok(format!("{}={}", k.extract::<String>()?, value_text(&v)?)))
-            .collect();
-    }
-    if set.is_instance_of::<PyString>() {
-        return Err(PyTypeError::new_err(
-            "set= takes a dict {key: value} or a list of \"KEY=VALUE\" strings, not one string",
-        ));
-    }
-    let mut out = Vec::new();
-    for item in set.try_iter()? {
-        out.push(item?.extract::<String>()?);
-    }
-    Ok(out)
+    key_pairs(
+        set,
+        "set= takes a dict {key: value} or a list of \"KEY=VALUE\" strings",
+        value_text,
+    )
 }
 
 /// `disperse=` as `KEY=DIST` arguments of `--disperse`: a mapping of keys to distributions
 /// (each a dict such as `{"dist": "normal", "sigma": 10}` or the TOML inline table as text),
 /// or a sequence of `"KEY=DIST"` strings as on the command line.
 pub fn distributions(disperse: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<String>> {
-    let Some(disperse) = disperse.filter(|d| !d.is_none()) else {
+    key_pairs(
+        disperse,
+        "disperse= takes a dict {key: distribution} or a list of \"KEY=DIST\" strings",
+        dist_text,
+    )
+}
+
+/// A mapping as `KEY=text` with `text(value)`, or a sequence of such strings passed through;
+/// one string alone is refused with `takes`, which says what the argument accepts.
+fn key_pairs(
+    arg: Option<&Bound<'_, PyAny>>,
+    takes: &str,
+    text: fn(&Bound<'_, PyAny>) -> PyResult<String>,
+) -> PyResult<Vec<String>> {
+    let Some(arg) = arg.filter(|a| !a.is_none()) else {
         return Ok(Vec::new());
     };
-    if let Ok(dict) = disperse.cast::<PyDict>() {
+    if let Ok(dict) = arg.cast::<PyDict>() {
         return dict
             .iter()
-            .map(|(k, v)| Ok(format!("{}={}", k.extract::<String>()?, dist_text(&v)?)))
+            .map(|(k, v)| Ok(format!("{}={}", k.extract::<String>()?, text(&v)?)))
             .collect();
     }
-    if disperse.is_instance_of::<PyString>() {
-        return Err(PyTypeError::new_err(
-            "disperse= takes a dict {key: distribution} or a list of \"KEY=DIST\" strings, \
-             not one string",
-        ));
+    if arg.is_instance_of::<PyString>() {
+        return Err(PyTypeError::new_err(format!("{takes}, not one string")));
     }
     let mut out = Vec::new();
-    for item in disperse.try_iter()? {
+    for item in arg.try_iter()? {
         out.push(item?.extract::<String>()?);
     }
     Ok(out)

@@ -85,8 +85,7 @@ pub fn disperse_job(job: &DispersionJob, send: &mut dyn FnMut(Update)) {
     });
 }
 
-/// Hands dispersions to their own thread pool, so that runs and sweeps stay free. The pool's
-/// threads carry the solver's name: the panic hook leaves the screen alone for them.
+/// Hands dispersions to their own thread pool, so that runs and sweeps stay free.
 pub struct Disperser {
     pool: rayon::ThreadPool,
     events: Sender<Event>,
@@ -94,11 +93,10 @@ pub struct Disperser {
 
 impl Disperser {
     pub fn new(events: Sender<Event>) -> Self {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .thread_name(|_| worker::THREAD_NAME.into())
-            .build()
-            .expect("start the dispersion threads");
-        Self { pool, events }
+        Self {
+            pool: worker::solver_pool("dispersion"),
+            events,
+        }
     }
 
     pub fn submit(&self, job: DispersionJob) {

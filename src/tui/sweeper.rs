@@ -67,8 +67,7 @@ pub fn sweep_job(
     })
 }
 
-/// Hands sweeps to their own thread pool, so the single-run worker stays free. The pool's
-/// threads carry the solver's name: the panic hook leaves the screen alone for them.
+/// Hands sweeps to their own thread pool, so the single-run worker stays free.
 pub struct Sweeper {
     pool: rayon::ThreadPool,
     events: Sender<Event>,
@@ -76,11 +75,10 @@ pub struct Sweeper {
 
 impl Sweeper {
     pub fn new(events: Sender<Event>) -> Self {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .thread_name(|_| worker::THREAD_NAME.into())
-            .build()
-            .expect("start the sweep threads");
-        Self { pool, events }
+        Self {
+            pool: worker::solver_pool("sweep"),
+            events,
+        }
     }
 
     pub fn submit(&self, job: SweepJob) {

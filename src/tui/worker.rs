@@ -135,6 +135,15 @@ pub fn solve_job(job: &Job, cancel: &AtomicBool, solve: &SolveFn) -> Option<Solv
     })
 }
 
+/// A thread pool for background work (sweeps, dispersions) whose threads carry the solver's
+/// name, so that the panic hook leaves the screen alone for them.
+pub fn solver_pool(what: &str) -> rayon::ThreadPool {
+    rayon::ThreadPoolBuilder::new()
+        .thread_name(|_| THREAD_NAME.into())
+        .build()
+        .unwrap_or_else(|e| panic!("start the {what} threads: {e}"))
+}
+
 pub fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
     if let Some(s) = payload.downcast_ref::<&str>() {
         (*s).to_string()
