@@ -1,11 +1,11 @@
 //! Impact X in equal bins, each bin's count split by fall mode: what the terminal histograms
 //! of `tumble mc` and of the explorer draw.
 
-use super::summary::{Accumulator, KINDS};
+use super::summary::{Accumulator, KINDS, kind_index};
 
 /// The character each mode is drawn with where colours cannot tell them apart, in the order
 /// of [`KINDS`].
-pub const MARKS: [char; 5] = ['o', '#', '+', 'x', '?'];
+pub const MARKS: [char; KINDS.len()] = ['o', '#', '+', 'x', '?'];
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct Histogram {
@@ -14,7 +14,7 @@ pub struct Histogram {
     /// The width of every bin; 0 when all the values are equal (then there is one bin).
     pub width: f64,
     /// Per bin, the count of each mode in the order of [`KINDS`].
-    pub counts: Vec<[u64; 5]>,
+    pub counts: Vec<[u64; KINDS.len()]>,
 }
 
 impl Histogram {
@@ -26,18 +26,14 @@ impl Histogram {
         let hi = values().map(|(_, x)| x).max_by(f64::total_cmp)?;
         let bins = bins.max(1);
         let width = (hi - lo) / bins as f64;
-        let mut counts = vec![[0u64; 5]; if width > 0.0 { bins } else { 1 }];
+        let mut counts = vec![[0u64; KINDS.len()]; if width > 0.0 { bins } else { 1 }];
         for (mode, x) in values() {
             let bin = if width > 0.0 {
                 (((x - lo) / width) as usize).min(bins - 1)
             } else {
                 0
             };
-            let m = KINDS
-                .iter()
-                .position(|&k| k == mode)
-                .unwrap_or(KINDS.len() - 1);
-            counts[bin][m] += 1;
+            counts[bin][kind_index(mode)] += 1;
         }
         Some(Self { lo, width, counts })
     }
@@ -49,7 +45,7 @@ impl Histogram {
 
     /// How many characters of a bar of at most `room` each mode of bin `b` takes, the fullest
     /// bin filling `room`; rounded where the shares add up, so no bar outgrows its room.
-    pub fn bar(&self, b: usize, room: usize) -> [usize; 5] {
+    pub fn bar(&self, b: usize, room: usize) -> [usize; KINDS.len()] {
         let most = self.most() as f64;
         let end = |upto: u64| (upto as f64 / most * room as f64).round() as usize;
         let mut upto = 0;

@@ -18,7 +18,7 @@ pub const KINDS: [ModeKind; 5] = [
     ModeKind::Undetermined,
 ];
 
-fn kind_index(kind: ModeKind) -> usize {
+pub(super) fn kind_index(kind: ModeKind) -> usize {
     KINDS
         .iter()
         .position(|&k| k == kind)

@@ -194,9 +194,6 @@ impl Atmosphere {
 mod tests {
     use super::*;
 
-    /// The table against the layers' formula every 1.7 m (so off the knots) from 0 to 86 km,
-    /// through every layer base. A cubic Hermite interpolant errs by at most
-    /// (spacing)⁴/384 · max|ρ⁗|, and ρ⁗ ≈ ρ/H⁴ with a scale height H ≥ 5.4 km: 1.9e-11.
     #[test]
     fn the_continued_first_layer_meets_the_table_at_the_ground_and_rises_below_it() {
         let continued = Atmosphere::Ussa76ContinuedBelowGround;
@@ -222,6 +219,9 @@ mod tests {
         );
     }
 
+    /// The table against the layers' formula every 1.7 m (so off the knots) from 0 to 86 km,
+    /// through every layer base. A cubic Hermite interpolant errs by at most
+    /// (spacing)⁴/384 · max|ρ⁗|, and ρ⁗ ≈ ρ/H⁴ with a scale height H ≥ 5.4 km: 1.9e-11.
     #[test]
     fn lower_table_is_the_layer_formula_to_2e_11() {
         let mut worst: f64 = 0.0;

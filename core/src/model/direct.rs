@@ -112,7 +112,7 @@ impl Formulation for Direct {
     }
 
     fn attitude_after(&self, t: f64, y: &State6, _previous: Option<&Sample>) -> Sample {
-        self.frame.attitude(t, y, self.sampled_alpha_acc(t, y))
+        FreeFall::attitude(t, y, self.sampled_alpha_acc(t, y))
     }
 
     fn body(&self) -> &Body {

@@ -35,7 +35,6 @@ impl FreeFall {
         State6::from([alpha, alpha_rate, third, gamma, 0.0, 0.0])
     }
 
-    /// α and γ of `y` as references for the sines and cosines of the next step's stages.
     /// α̇, ẋ, ż: the kinematic rows of the right-hand side.
     #[inline]
     pub fn kinematics(&self, y: &State6, speed: f64) -> (f64, f64, f64) {
@@ -47,22 +46,17 @@ impl FreeFall {
     pub fn sample(&self, t: f64, y: &State6, speed: f64, alpha_acc: f64) -> Sample {
         let (sg, cg) = sin_cos(y[GAMMA]);
         Sample {
-            t,
-            alpha: y[ALPHA],
-            alpha_rate: y[ALPHA_RATE],
-            alpha_acc,
             frame_speed: speed,
-            gamma: y[GAMMA],
             x: self.x0 + y[X],
             altitude: self.altitude(t, y),
             world_vx: speed * cg,
             world_vz: speed * sg - G0 * t,
+            ..Self::attitude(t, y, alpha_acc)
         }
     }
 
-    /// The event function of each kind.
     /// [`Self::sample`]'s attitude part alone (see `Formulation::attitude_after`).
-    pub fn attitude(&self, t: f64, y: &State6, alpha_acc: f64) -> Sample {
+    pub fn attitude(t: f64, y: &State6, alpha_acc: f64) -> Sample {
         Sample {
             t,
             alpha: y[ALPHA],
@@ -73,6 +67,7 @@ impl FreeFall {
         }
     }
 
+    /// The event function of each kind.
     pub fn event(&self, aero: &Aero, kind: Option<EventKind>, t: f64, y: &State6) -> f64 {
         match kind {
             Some(EventKind::MomentZero) => aero.moment_shape(y[ALPHA]),

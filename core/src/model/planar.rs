@@ -98,15 +98,9 @@ impl Planar {
         planar
     }
 
-    /// The local quantities, with the drag's branch the integration is on (for the
-    /// right-hand side and events) or, with `on_branch` false, the plain coefficients (for
-    /// samples).
-    #[inline]
-    fn local_on(&self, y: &State6, on_branch: bool) -> Local {
-        self.local_near(y, self.gamma_ref, on_branch)
-    }
-
-    /// [`Self::local_on`] with atan2's branch taken within π of `gamma_ref`.
+    /// The local quantities with atan2's branch taken within π of `gamma_ref`, and the drag's
+    /// branch the integration is on (for the right-hand side and events) or, with `on_branch`
+    /// false, the plain coefficients (for samples).
     #[inline]
     fn local_near(&self, y: &State6, gamma_ref: f64, on_branch: bool) -> Local {
         let (vx, vz, gamma) = self.air_velocity(y, gamma_ref);
@@ -136,7 +130,7 @@ impl Planar {
 
     #[inline]
     fn local(&self, y: &State6) -> Local {
-        self.local_on(y, true)
+        self.local_near(y, self.gamma_ref, true)
     }
 
     /// World acceleration (u̇, ẇ): drag against the air-relative velocity, lift across it,

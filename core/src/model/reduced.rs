@@ -12,6 +12,8 @@ use crate::solver::{EventSpec, OdeSystem, sign};
 /// bounded, when the body climbs into thin air, so both are checked.
 const Q_GROWTH_LIMIT: f64 = 1e6;
 const SPEED_GROWTH_LIMIT: f64 = 1e3;
+// `check` relies on it: below the start, the bound on q is the bound on V.
+const _: () = assert!(Q_GROWTH_LIMIT == SPEED_GROWTH_LIMIT * SPEED_GROWTH_LIMIT);
 
 /// The state component that is this formulation's own: q = ρ S l V² / (2I).
 const Q: usize = 2;
@@ -164,7 +166,7 @@ impl Formulation for Reduced {
     }
 
     fn attitude_after(&self, t: f64, y: &State6, _previous: Option<&Sample>) -> Sample {
-        self.frame.attitude(t, y, self.alpha_acc(y))
+        FreeFall::attitude(t, y, self.alpha_acc(y))
     }
 
     fn body(&self) -> &Body {

@@ -34,7 +34,8 @@ fn check_name(name: &str) -> Result<(), InputError> {
     }
     Err(InputError::OutOfRange {
         key: "name".into(),
-        value: format!("\"{}\"", crate::report::quote(name)),
+        // The message quotes it (escaped and cut) once more: only the marks go here.
+        value: format!("\"{name}\""),
         rule: "must be one line of printable text (no control characters)".into(),
     })
 }
