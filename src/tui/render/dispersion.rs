@@ -91,7 +91,10 @@ fn block(view: &DispersionView, look: Look) -> Block<'static> {
         " Dispersion of {} · {} samples · seed {} ",
         view.header.preset, view.samples, view.header.seed
     );
-    let keys = " d or Esc closes · an edit clears it ";
+    let keys = match view.state {
+        State::Cleared { .. } => " d reruns · Esc closes ",
+        _ => " d or Esc closes · an edit clears it ",
+    };
     Block::bordered()
         .border_style(Style::default().fg(Color::Cyan))
         .title(Span::styled(look.t(&title).into_owned(), look.title()))

@@ -34,7 +34,7 @@ pub const KEYS: &[(&str, &str)] = &[
     ("Space", "play / pause the whole run"),
     ("[ ]", "slower / faster (1×–100×)"),
     ("← →", "step a sample (Shift: 10)"),
-    ("Esc", "stop animation or sweep"),
+    ("Esc", "close pane; stop animation"),
     ("", "Other"),
     ("↑↓ Enter", "in a sweep: pick, set it"),
     ("?", "this help"),
@@ -76,7 +76,7 @@ pub const NOTES: &[&str] = &[
      rocket.mass_kg sigma 5 %. The pane gives each fall mode's probability with its 95 % \
      Wilson interval, the 5/50/95 % quantiles of impact X with their 95 % intervals, the \
      one-sided Wilks bounds (95 % confidence) and the histogram by mode. An edit, undo or \
-     preset load cancels it or clears its result; d or Esc closes it.",
+     preset load cancels it or clears its result; then d runs the new inputs. d or Esc closes it.",
     "p lists ./presets/*.toml too; s saves there. Files are replaced whole, never half-written.",
 ];
 
