@@ -36,20 +36,24 @@ const COLOURS: [Color; 5] = [
     Color::Gray,
 ];
 
-pub fn render(frame: &mut Frame, areas: &Areas, app: &App, view: &DispersionView, look: Look) {
+/// Where the pane goes: over the summary and the charts, or over the whole body where that
+/// side is too narrow; nowhere while a value is typed in that case (it would hide it).
+pub fn cover(areas: &Areas, app: &App) -> Option<Rect> {
     let side = areas
         .summary
         .union(areas.trajectory)
         .union(areas.alpha)
         .union(areas.speed);
-    let area = if side.width >= MIN_SIDE_WIDTH {
-        side
+    if side.width >= MIN_SIDE_WIDTH {
+        Some(side)
     } else if matches!(app.mode, Mode::Edit { .. }) {
-        // Covering the whole body, it would hide the value being typed.
-        return;
+        None
     } else {
-        areas.body
-    };
+        Some(areas.body)
+    }
+}
+
+pub fn render(frame: &mut Frame, area: Rect, view: &DispersionView, look: Look) {
     frame.render_widget(Clear, area);
     let block = block(view, look);
     let inner = block.inner(area);

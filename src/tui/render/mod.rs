@@ -42,19 +42,38 @@ pub fn draw(frame: &mut Frame, app: &App) {
         if let Some(view) = &app.sweep.view {
             sweep::render(frame, areas.body, app, view, look);
         } else {
-            for (pane, rect) in areas.params.iter().enumerate() {
-                params::render(frame, *rect, app, look, pane);
+            let pane = app
+                .dispersion
+                .view
+                .as_ref()
+                .and_then(|view| Some((view, dispersion::cover(&areas, app)?)));
+            // What the dispersion pane covers whole is not drawn only to be cleared.
+            let shown = |r: Rect| !pane.is_some_and(|(_, c)| c.union(r) == c);
+            for (i, rect) in areas.params.iter().enumerate() {
+                if shown(*rect) {
+                    params::render(frame, *rect, app, look, i);
+                }
             }
-            summary::render(frame, areas.summary, app, look);
-            charts::legend(frame, areas.legend, app, look);
-            charts::trajectory(frame, areas.trajectory, app, look);
-            if let Some(dial) = areas.dial {
+            if shown(areas.summary) {
+                summary::render(frame, areas.summary, app, look);
+            }
+            if shown(areas.legend) {
+                charts::legend(frame, areas.legend, app, look);
+            }
+            if shown(areas.trajectory) {
+                charts::trajectory(frame, areas.trajectory, app, look);
+            }
+            if let Some(dial) = areas.dial.filter(|d| shown(*d)) {
                 charts::attitude_dial(frame, dial, app, look);
             }
-            charts::alpha(frame, areas.alpha, app, look);
-            charts::speed(frame, areas.speed, app, look);
-            if let Some(view) = &app.dispersion.view {
-                dispersion::render(frame, &areas, app, view, look);
+            if shown(areas.alpha) {
+                charts::alpha(frame, areas.alpha, app, look);
+            }
+            if shown(areas.speed) {
+                charts::speed(frame, areas.speed, app, look);
+            }
+            if let Some((view, area)) = pane {
+                dispersion::render(frame, area, view, look);
             }
         }
         bars::status(frame, areas.status, app, look);
