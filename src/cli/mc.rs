@@ -2,8 +2,8 @@
 //! (`--shard K/N`), with per-sample records streamed to a file and a summary printed; and
 //! `tumble mc merge`, which checks and combines the record files of a sharded run.
 
+use super::CliError;
 use super::mc_exec::execute;
-use super::{CliError, emit};
 use std::path::PathBuf;
 use tumble_core::dispersion::{self, DispersionError, Job, Shard};
 use tumble_core::preset;
@@ -154,9 +154,13 @@ pub fn finish(done: &super::mc_exec::Done, output: &Output) -> Result<(), CliErr
         McFormat::Table => super::mc_table::table(&done.summary, &done.accumulator),
     };
     let plot = super::plot::Target::of(output.plot.as_deref(), output.plot_format)?;
-    if !super::output::leaves_stdout_to_the_figure(output.plot.as_deref())? {
-        emit(&text, None, false)?;
-    }
+    // The summary goes to stdout: `--out` holds the records.
+    let summary = super::Outputs {
+        out: None,
+        plot: output.plot.as_deref(),
+        force: output.force,
+    };
+    summary.emit(&text)?;
     if let Some(target) = &plot {
         super::mc_plot::save(target, &done.summary, &done.accumulator, output.force)?;
     }
