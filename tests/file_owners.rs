@@ -49,18 +49,8 @@ fn is_root() -> bool {
         .is_ok_and(|o| o.stdout == b"0\n")
 }
 
-fn under_ci() -> bool {
-    std::env::var("CI").is_ok_and(|v| v == "true")
-}
-
-/// Ignored with `reason`, or failed under `CI=true`.
 fn cannot_set_up(reason: &str) -> Result<Completion, Failed> {
-    if under_ci() {
-        return Err(Failed::from(format!(
-            "{reason}: under CI=true this test must run (CI runs as root)"
-        )));
-    }
-    Ok(Completion::ignored_with(reason))
+    common::unavailable(reason, "this test must run (CI runs as root)")
 }
 
 fn needs_root(name: &'static str, test: fn()) -> Trial {

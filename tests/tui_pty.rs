@@ -3,9 +3,11 @@
 //! `CI=true` they fail instead: CI must run them. libtest-mimic (harness = false) is what lets a
 //! test decide at run time that it is ignored.
 
-use libtest_mimic::{Arguments, Completion, Failed, Trial};
+use libtest_mimic::{Arguments, Completion, Trial};
 use std::process::{Command, ExitCode};
 use std::time::{Duration, Instant};
+
+mod common;
 
 /// Only a hung program gets near this; the test asserts on screens, never on time.
 const HANG: Duration = Duration::from_secs(60);
@@ -97,13 +99,10 @@ fn pty_trial(name: &'static str, test: fn()) -> Trial {
             test();
             return Ok(Completion::Completed);
         }
-        if std::env::var("CI").is_ok_and(|v| v == "true") {
-            return Err(Failed::from(
-                "tmux not found on PATH: under CI=true the explorer's pty tests must run, \
-                 so install tmux (.ci/run does)",
-            ));
-        }
-        Ok(Completion::ignored_with("tmux not found on PATH"))
+        common::unavailable(
+            "tmux not found on PATH",
+            "the explorer's pty tests must run, so install tmux (.ci/run does)",
+        )
     })
 }
 

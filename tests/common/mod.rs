@@ -26,3 +26,15 @@ pub fn run(inputs: &Inputs) -> Run {
 pub fn relative_error(actual: f64, expected: f64) -> f64 {
     (actual - expected).abs() / expected.abs()
 }
+
+/// A test whose component is missing: ignored with `reason`, or failed under `CI=true`,
+/// where `ci_must` says why it has to run there ("a skip is never a pass").
+pub fn unavailable(
+    reason: &str,
+    ci_must: &str,
+) -> Result<libtest_mimic::Completion, libtest_mimic::Failed> {
+    if std::env::var("CI").is_ok_and(|v| v == "true") {
+        return Err(format!("{reason}: under CI=true {ci_must}").into());
+    }
+    Ok(libtest_mimic::Completion::ignored_with(reason))
+}
