@@ -40,8 +40,7 @@ pub fn run_with_step_budget(
     cancel: &AtomicBool,
     budget: u64,
 ) -> Result<sim::Run, RunError> {
-    let valid = preset::validate(inputs)?;
-    Ok(sim::run_with_step_budget(valid, cancel, budget)?)
+    run_with(inputs, cancel, budget, sim::Keep::All)
 }
 
 /// [`run`] keeping only the points `keep` asks for; the summary still sees every point.
@@ -50,6 +49,16 @@ pub fn run_keeping(
     cancel: &AtomicBool,
     keep: sim::Keep,
 ) -> Result<sim::Run, RunError> {
+    run_with(inputs, cancel, sim::STEP_BUDGET, keep)
+}
+
+/// [`run`] with both a step budget and the points to keep.
+pub fn run_with(
+    inputs: &Inputs,
+    cancel: &AtomicBool,
+    budget: u64,
+    keep: sim::Keep,
+) -> Result<sim::Run, RunError> {
     let valid = preset::validate(inputs)?;
-    Ok(sim::run_with(valid, cancel, sim::STEP_BUDGET, keep)?)
+    Ok(sim::run_with(valid, cancel, budget, keep)?)
 }

@@ -2,7 +2,7 @@
 //! of motion") is an ODE system on its own six-component state that says where it starts,
 //! which events it watches (by kind) and what a state means physically. Nothing above a
 //! formulation reads its state by index. Adding one is a new file, an arm of
-//! [`super::ModelKind`] and a line in `sim::run`.
+//! [`super::ModelKind`] and a line in `sim::run_with`.
 
 use super::body::Body;
 use crate::solver::{Direction, EventAction, EventSpec, OdeSystem, State};

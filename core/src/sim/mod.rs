@@ -49,16 +49,7 @@ fn impact_index(kinds: &[PointKind]) -> Option<usize> {
 
 /// Runs `inputs`; `cancel` is checked at every step.
 pub fn run(inputs: Valid, cancel: &AtomicBool) -> Result<Run, SolveError> {
-    run_with_step_budget(inputs, cancel, STEP_BUDGET)
-}
-
-/// [`run`] with another step budget (accepted plus rejected steps).
-pub fn run_with_step_budget(
-    inputs: Valid,
-    cancel: &AtomicBool,
-    budget: u64,
-) -> Result<Run, SolveError> {
-    run_with(inputs, cancel, budget, Keep::All)
+    run_with(inputs, cancel, STEP_BUDGET, Keep::All)
 }
 
 /// [`run`] with another step budget, keeping the points `keep` asks for.

@@ -8,6 +8,7 @@
 //! each stopped after [`PROBE_STEPS`], and their steps against the formula's scale the
 //! formula for every run of that formulation.
 
+use crate::RunError;
 use crate::model::{Inputs, ModelKind};
 use crate::sim::{Keep, STEP_BUDGET};
 use crate::solver::SolveError;
@@ -52,17 +53,16 @@ pub fn may_be_large(runs: usize) -> bool {
 pub fn probed_steps(inputs: &Inputs) -> Option<f64> {
     let never = AtomicBool::new(false);
     let budget = STEP_BUDGET as f64;
-    let valid = crate::preset::validate(inputs).ok()?;
     // Only the step count is read: the probe keeps none of its grid.
-    match crate::sim::run_with(valid, &never, PROBE_STEPS, Keep::Events) {
+    match crate::run_with(inputs, &never, PROBE_STEPS, Keep::Events) {
         Ok(run) => {
             let s = &run.summary.stats;
             Some((s.steps_accepted + s.steps_rejected) as f64)
         }
-        Err(SolveError::StepBudget { t, steps }) if t > 0.0 => {
+        Err(RunError::Solve(SolveError::StepBudget { t, steps })) if t > 0.0 => {
             Some((steps as f64 / t * inputs.run.duration_s).min(budget))
         }
-        Err(SolveError::StepBudget { .. }) => Some(budget),
+        Err(RunError::Solve(SolveError::StepBudget { .. })) => Some(budget),
         Err(_) => None,
     }
 }
