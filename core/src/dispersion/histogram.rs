@@ -133,7 +133,8 @@ mod tests {
         for room in 0..40 {
             let full: usize = h.bar(0, room).iter().sum();
             assert_eq!(full, room, "room {room}: {:?}", h.bar(0, room));
-            assert!(h.bar(1, room).iter().sum::<usize>() <= room);
+            let third = (room as f64 / 3.0).round() as usize;
+            assert_eq!(h.bar(1, room), [0, third, 0, 0, 0], "room {room}");
         }
         assert_eq!(h.bar(0, 11), [4, 3, 4, 0, 0]);
     }
